@@ -35,7 +35,7 @@ __all__ = ["SingleTrack", "SINGLE_TRACK_UNITS"]
 
 # the compiled loop embeds vehdyn.tires.kernels.tire_forces_kernel (numba keys its cache on
 # this file only)
-_invalidate_stale("single_track", ["tires/*.py", "handling/single_track.py"],
+_invalidate_stale("single_track", ["tires/*.py", "_polymath.py", "handling/single_track.py"],
                  ["handling/single_track.py"])
 
 SINGLE_TRACK_UNITS = {

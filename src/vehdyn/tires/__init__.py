@@ -29,7 +29,7 @@ from .mf87 import MagicFormula87, magic_formula
 
 # the tire kernels call one another across files; numba loads a cache entry at the first call
 # of a kernel (none is called at import), so dropping stale entries here is in time
-_invalidate_stale("tires", ["tires/*.py"], ["tires/*.py"])
+_invalidate_stale("tires", ["tires/*.py", "_polymath.py"], ["tires/*.py"])
 
 __all__ = [
     "TireForces",

@@ -67,10 +67,19 @@ from pathlib import Path
 
 import numba
 import numpy as np
-from llvmlite import ir as llvm_ir
 from numba import njit, prange, types
-from numba.extending import intrinsic, overload, register_jitable
+from numba.extending import overload, register_jitable
 
+from .._polymath import (
+    _FM,
+    fast_atan,
+    fast_cos,
+    fast_exp,
+    fast_log,
+    fast_sin,
+    fast_sincos,
+    fast_tan,
+)
 from ..errors import ParameterError
 from .base import TireForces, TireModel
 from .tir import MF52_FITTYPS, MF61_FITTYPS, TirFile, read_tir, tir_from_mapping
@@ -525,184 +534,8 @@ def mf_forces_array(p, fz, alpha, kappa, gamma, vx, pressure, mu_scale, *, paral
 # ---------------------------------------------------------------------------------------------
 # Fast batch path: polynomial transcendentals that LLVM vectorises (SIMD over points)
 # ---------------------------------------------------------------------------------------------
-# numba's libm calls (atan, sin, cos, tan, exp, pow) stop LLVM from vectorising a loop. The
-# functions below use only arithmetic, selects and bit casts, so a loop over points built from
-# them compiles to packed AVX2/AVX-512 code. Their coefficients were fitted for this module
-# (Chebyshev least squares on the reduced intervals against series expansions); the relative
-# error of each is below 1e-15 on its domain (tested in tests/test_mf_fast.py).
-_FM = {"contract", "nsz"}  # FMA contraction only: no reassociation (range reductions)
-_RND = 6755399441055744.0  # 1.5 * 2**52: (x + _RND) - _RND rounds x to an integer, |x| < 2**51
-_RND_BITS = 0x4338000000000000  # the bit pattern of _RND
-_TAN3PI8 = 2.414213562373095  # tan(3 pi / 8)
-_TANPI8 = 0.41421356237309503  # tan(pi / 8)
-_PIO2_HI = 1.5707963267948966  # pi/2 split for the Cody-Waite reduction
-_PIO2_LO = 6.123233995736766e-17
-_PI_HI = 3.141592653589793  # pi split likewise
-_PI_LO = 1.2246467991473532e-16
-_LN2_HI = 0.6931471805599453
-_LN2_LO = 2.3190468138462996e-17
-_LOG2E = 1.4426950408889634
-_SQRT2 = 1.4142135623730951
-
-
-@intrinsic
-def _f2i(typingctx, x):
-    """The bits of a float64 as an int64 (no conversion)."""
-    def codegen(context, builder, sig, args):
-        return builder.bitcast(args[0], llvm_ir.IntType(64))
-    return types.int64(types.float64), codegen
-
-
-@intrinsic
-def _i2f(typingctx, x):
-    """An int64 bit pattern as a float64 (no conversion)."""
-    def codegen(context, builder, sig, args):
-        return builder.bitcast(args[0], llvm_ir.DoubleType())
-    return types.float64(types.int64), codegen
-
-
-@njit(forceinline=True, fastmath=_FM, error_model="numpy")
-def fast_atan(x):
-    """atan(x) from arithmetic only: reduction to |u| <= tan(pi/8), odd polynomial of degree 21."""
-    ax = abs(x)
-    big = ax > _TAN3PI8
-    mid = ax > _TANPI8
-    num = -1.0 if big else (ax - 1.0 if mid else ax)
-    den = ax if big else (ax + 1.0 if mid else 1.0)
-    base = 0.5 * _PI if big else (0.25 * _PI if mid else 0.0)
-    u = num / den
-    z = u * u
-    q = 0.022772867202666185
-    q = q * z - 0.044850691635032275
-    q = q * z + 0.057368934816399465
-    q = q * z - 0.06649711693932817
-    q = q * z + 0.07691065138009356
-    q = q * z - 0.09090853155204064
-    q = q * z + 0.11111109656748633
-    q = q * z - 0.142857142664423
-    q = q * z + 0.19999999999900758
-    q = q * z - 0.3333333333333326
-    return math.copysign(base + (u + u * z * q), x)
-
-
-@njit(forceinline=True, fastmath=_FM, error_model="numpy")
-def fast_sincos(x):
-    """``(sin x, cos x)`` for |x| < 1e6: reduction by pi/2 (Cody-Waite), polynomials on
-    [-pi/4, pi/4] and the quadrant from the rounded multiple's low bits."""
-    t = x * (2.0 / _PI) + _RND
-    k = t - _RND
-    r = x - k * _PIO2_HI
-    r = r - k * _PIO2_LO
-    q = _f2i(t) & 3
-    z = r * r
-    ps = 1.5918306923479604e-10
-    ps = ps * z - 2.505113430117631e-08
-    ps = ps * z + 2.7557316116877956e-06
-    ps = ps * z - 0.00019841269836800015
-    ps = ps * z + 0.00833333333333099
-    ps = ps * z - 0.16666666666666657
-    s = r + r * z * ps
-    pc = -1.1383151479943447e-11
-    pc = pc * z + 2.087615037994411e-09
-    pc = pc * z - 2.7557317276453833e-07
-    pc = pc * z + 2.4801587298757547e-05
-    pc = pc * z - 0.0013888888888887406
-    pc = pc * z + 0.04166666666666668
-    c = 1.0 - 0.5 * z + z * z * pc
-    odd = (q & 1) != 0
-    sn = c if odd else s
-    cs = s if odd else c
-    sn = -sn if (q & 2) != 0 else sn
-    cs = -cs if ((q + 1) & 2) != 0 else cs
-    return sn, cs
-
-
-@njit(forceinline=True, fastmath=_FM, error_model="numpy")
-def _sin_reduced(r):
-    """sin(r) for |r| <= pi/2: odd polynomial of degree 17."""
-    z = r * r
-    q = 2.726586447204547e-15
-    q = q * z - 7.64387509482675e-13
-    q = q * z + 1.605898593191313e-10
-    q = q * z - 2.5052107974668477e-08
-    q = q * z + 2.7557319224202894e-06
-    q = q * z - 0.00019841269841284654
-    q = q * z + 0.008333333333333384
-    q = q * z - 0.16666666666666666
-    return r + r * z * q
-
-
-@njit(forceinline=True, fastmath=_FM, error_model="numpy")
-def fast_sin(x):
-    """sin(x) for |x| < 1e6: ``x = k pi + r`` (Cody-Waite), ``sin x = (-1)^k sin r``."""
-    t = x * (1.0 / _PI) + _RND
-    k = t - _RND
-    r = x - k * _PI_HI
-    r = r - k * _PI_LO
-    s = _sin_reduced(r)
-    return -s if (_f2i(t) & 1) != 0 else s
-
-
-@njit(forceinline=True, fastmath=_FM, error_model="numpy")
-def fast_cos(x):
-    """cos(x) for |x| < 1e6: ``x = (k + 1/2) pi + r``, ``cos x = -(-1)^k sin r``."""
-    t = (x * (1.0 / _PI) - 0.5) + _RND
-    k = (t - _RND) + 0.5
-    r = x - k * _PI_HI
-    r = r - k * _PI_LO
-    s = _sin_reduced(r)
-    return s if (_f2i(t) & 1) != 0 else -s
-
-
-@njit(forceinline=True, fastmath=_FM, error_model="numpy")
-def fast_tan(x):
-    """tan(x) = sin(x)/cos(x) for |x| < 1e6 (see :func:`fast_sincos`)."""
-    s, c = fast_sincos(x)
-    return s / c
-
-
-@njit(forceinline=True, fastmath=_FM, error_model="numpy")
-def fast_exp(x):
-    """exp(x), x saturated to [-708, 708]: 2^k exp(r), |r| <= ln2/2, polynomial of degree 10."""
-    x = min(max(x, -708.0), 708.0)
-    t = x * _LOG2E + _RND
-    k = t - _RND
-    r = x - k * _LN2_HI
-    r = r - k * _LN2_LO
-    e = 2.763438680054119e-07
-    e = e * r + 2.7642107996668945e-06
-    e = e * r + 2.4801435628565276e-05
-    e = e * r + 0.00019841164628666842
-    e = e * r + 0.0013888889053118808
-    e = e * r + 0.008333333391308005
-    e = e * r + 0.04166666666585226
-    e = e * r + 0.16666666666532035
-    e = e * r + 0.5000000000000135
-    e = e * r + 1.00000000000001
-    e = e * r + 1.0
-    return e * _i2f((_f2i(t) - _RND_BITS + 1023) << 52)
-
-
-@njit(forceinline=True, fastmath=_FM, error_model="numpy")
-def fast_log(x):
-    """log(x) for normal x > 0: exponent and mantissa from the bits, m in [sqrt(1/2), sqrt(2)),
-    ``log m = 2 atanh((m-1)/(m+1))`` as an odd polynomial of degree 13."""
-    b = _f2i(x)
-    e = (b >> 52) - 1023
-    m = _i2f((b & 0x000FFFFFFFFFFFFF) | 0x3FF0000000000000)
-    hi = m > _SQRT2
-    m = 0.5 * m if hi else m
-    e = e + 1 if hi else e
-    ef = _i2f(e + _RND_BITS) - _RND
-    s = (m - 1.0) / (m + 1.0)
-    z = s * s
-    q = 0.16622499680811684
-    q = q * z + 0.1814014336311514
-    q = q * z + 0.22222863584574884
-    q = q * z + 0.2857142412455323
-    q = q * z + 0.4000000001125741
-    q = q * z + 0.6666666666666203
-    return ef * _LN2_HI + ((2.0 * s + s * z * q) + ef * _LN2_LO)
+# numba's libm calls (atan, sin, cos, tan, exp, pow) stop LLVM from vectorising a loop; the
+# loop below uses the arithmetic-only functions of vehdyn._polymath instead.
 
 
 @njit(forceinline=True, fastmath=_FM, error_model="numpy")
