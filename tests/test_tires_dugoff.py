@@ -116,3 +116,30 @@ def test_bad_parameters(kw, field):
     with pytest.raises(ParameterError) as exc:
         Dugoff(**args)
     assert exc.value.field == field
+
+
+@pytest.mark.parametrize("improved,a_s", [(False, 0.0), (False, 0.0115), (True, 0.01)])
+def test_kernel_equals_textbook_form_across_the_sliding_boundary(improved, a_s):
+    """The compiled kernel decides "no sliding" (z >= 1) on the squares, mu Fz (1 + kappa)
+    against 2 sqrt((Cl kappa)^2 + (Cs tan alpha)^2), and needs the root and the division only
+    when sliding; the numpy forces() keep the textbook z = mu Fz (1 + kappa) / (2 r). Both must
+    agree on a grid dense around z = 1 (slips 1e-5 .. 0.5, both signs, loads 0.5 .. 8 kN)."""
+    from vehdyn.tires.dugoff import dugoff_kernel
+
+    tire = Dugoff([40e3, 60e3], [90e3, 150e3], 0.9, a_s, loads=[2e3, 6e3],
+                  improved_friction=improved)
+    p = tire.kernel()[1]
+    s = np.concatenate([-np.geomspace(1e-5, 0.5, 60), [0.0], np.geomspace(1e-5, 0.5, 60)])
+    fz, alpha, kappa = (a.ravel() for a in np.meshgrid([500.0, 3000.0, 8000.0], s, s))
+    f = tire.forces(fz, alpha, kappa, speed=20.0)
+    got = np.array([dugoff_kernel(p, *args, 0.0, 20.0, 1.0)[:2]
+                    for args in zip(fz, alpha, kappa)])
+    scale = 1.0 + np.abs(f.fx) + np.abs(f.fy)
+    assert np.all(np.abs(got[:, 0] - f.fx) <= 1e-12 * scale)
+    assert np.all(np.abs(got[:, 1] - f.fy) <= 1e-12 * scale)
+    # the grid covers both regimes: Fy on the no-sliding law -Cs tan(alpha) / (1 + kappa)
+    # at some points, below it at others
+    cs = np.array([tire.cornering_stiffness(z) for z in fz])
+    lin = -cs * np.tan(alpha) / (1.0 + kappa)
+    on_law = np.abs(f.fy - lin) <= 1e-9 * (1.0 + np.abs(lin))
+    assert 0.05 < np.mean(on_law[alpha != 0.0]) < 0.95

@@ -277,24 +277,28 @@ def dugoff_kernel_tan(p, fz, tan_alpha, kappa, gamma, vx, mu_scale):
     n = int(p[3])
     cs = _table(p, 4, n, 4 + n, fz)
     cl = _table(p, 4, n, 4 + 2 * n, fz)
-    avx = abs(vx)
-    vs = avx * math.sqrt(kappa * kappa + ta * ta)
     mu0 = p[0] * mu_scale
-    mu = mu0 * (1.0 - p[1] * vs)
-    if mu < 0.0:
-        mu = 0.0
+    mu = mu0
+    if p[1] != 0.0:  # friction falling with the slip speed (As = 0: no square root needed)
+        vs = abs(vx) * math.sqrt(kappa * kappa + ta * ta)
+        mu = mu0 * (1.0 - p[1] * vs)
+        if mu < 0.0:
+            mu = 0.0
     if p[2] > 0.5:
         s = -kappa if kappa < 0.0 else kappa / (1.0 + kappa)
         mu *= 1.0 + (0.3 - s) / (s + 3.237 * mu0 * mu0 - 1.456 * mu0 + 0.7)
         if mu < 0.0:
             mu = 0.0
-    r = math.sqrt((cl * kappa) ** 2 + (cs * ta) ** 2)
-    if r <= 0.0:
+    r2 = (cl * kappa) ** 2 + (cs * ta) ** 2
+    if r2 <= 0.0:
         return 0.0, 0.0, 0.0
-    g = mu * fz / (2.0 * r)
-    z = g * (1.0 + kappa)
-    if z < 1.0:
-        w = g * (2.0 - z)
+    # z = mu Fz (1 + kappa) / (2 r) with r = sqrt(r2); z >= 1 (no sliding in the patch, the
+    # common case) is tested on the squares, so that only the sliding case needs the square
+    # root and the division
+    mfk = mu * fz * (1.0 + kappa)
+    if mfk * mfk < 4.0 * r2:
+        g = mu * fz / (2.0 * math.sqrt(r2))
+        w = g * (2.0 - g * (1.0 + kappa))
     else:
         w = 1.0 / (1.0 + kappa)
     return cl * kappa * w, -cs * ta * w, 0.0
