@@ -30,6 +30,7 @@ from numba import njit, types
 from numba.extending import intrinsic
 
 from .._jitcache import invalidate_stale as _invalidate_stale
+from .._polymath import fast_atan, fast_atan2, fast_sincos
 from ..control.kernels import (
     CODE_PASSTHROUGH,
     MEAS_AX,
@@ -265,7 +266,8 @@ _W_FY = 0  # vehicle-frame lateral tire force
 _W_FZ = 4
 _W_CPSI = 8  # cos and sin of the yaw angle of the state rhs was called with
 _W_SPSI = 9
-_N_WORK = 10
+_W_SSG = 10  # smooth sign of each wheel's circumferential speed (rolling resistance)
+_N_WORK = 14
 
 # working memory of one run of the step loop (state, four RK4 stages, stage state, two aux
 # vectors, scratch, measurements, controller outputs, held inputs)
@@ -388,7 +390,7 @@ def _tire(code, tp, fz, tan_a, kappa, vx, mu):
         return _dugoff_tan_inline(tp, fz, tan_a, kappa, 0.0, vx, mu)
     if code == CODE_BRUSH:
         return brush_kernel_tan(tp, fz, tan_a, kappa, 0.0, vx, mu)
-    alpha = math.atan(tan_a)
+    alpha = fast_atan(tan_a)
     if code == CODE_LINEAR:
         return _linear_inline(tp, fz, alpha, kappa, 0.0, vx, mu)
     if code == CODE_MF:
@@ -436,7 +438,9 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
     two wheel-track height rows, ``fric`` the packed friction map, ``tpf``/``tpr`` the
     front/rear tire kernel parameters, ``wk`` a scratch array of ``_N_WORK`` floats (it
     returns the cos and sin of the yaw angle in ``wk[_W_CPSI]``, ``wk[_W_SPSI]``).
-    ``full=False`` skips the auxiliary outputs (the intermediate RK4 stages). The slip
+    ``full=False`` writes only the auxiliary outputs that the safety checks and the
+    controller's measurements need (wheel loads, gaps, friction, accelerations): the step loop
+    asks for all of them only at output instants. The slip
     angles ``atan(tan_alpha)`` are not filled here (the tires take ``tan(alpha)``): they
     follow from the state and :func:`_kinematic_aux` writes them at output.
     """
@@ -452,14 +456,11 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
     pr = s[S_P]
     qr = s[S_Q]
     r = s[S_R]
-    cpsi = math.cos(psi)
-    spsi = math.sin(psi)
+    spsi, cpsi = fast_sincos(psi)
     wk[_W_CPSI] = cpsi
     wk[_W_SPSI] = spsi
-    cphi = math.cos(phi)
-    sphi = math.sin(phi)
-    cth = math.cos(th)
-    sth = math.sin(th)
+    sphi, cphi = fast_sincos(phi)
+    sth, cth = fast_sincos(th)
     m = p[P_M]
     ms = p[P_MS]
 
@@ -528,6 +529,16 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
     v_eps = p[P_V_EPS]
     code_f = int(p[P_TIRE_CODE_F])
     code_r = int(p[P_TIRE_CODE_R])
+    # smooth_sign(omega R_e, v_eps) of the four wheels side by side (outside the corner loop),
+    # so that LLVM packs them into one vector square root and one vector division
+    vr0 = s[S_OMEGA] * p[C_RE]
+    vr1 = s[S_OMEGA + 1] * p[C_RE + 1]
+    vr2 = s[S_OMEGA + 2] * p[C_RE + 2]
+    vr3 = s[S_OMEGA + 3] * p[C_RE + 3]
+    wk[_W_SSG] = smooth_sign(vr0, v_eps)
+    wk[_W_SSG + 1] = smooth_sign(vr1, v_eps)
+    wk[_W_SSG + 2] = smooth_sign(vr2, v_eps)
+    wk[_W_SSG + 3] = smooth_sign(vr3, v_eps)
     for i in range(4):
         xi = p[C_X + i]
         yi = p[C_Y + i]
@@ -580,8 +591,7 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
         # wheel spin: drive, brake, rolling resistance, tire force
         td = p[DC_SPLIT_D + i] * t_drive
         tb = p[DC_SPLIT_B + i] * t_brake
-        vr = om * re
-        t_other = td - p[C_FRR + i] * fz * rl * smooth_sign(vr, v_eps) - fx * rl
+        t_other = td - p[C_FRR + i] * fz * rl * wk[_W_SSG + i] - fx * rl
         # brake friction (physics.brake_friction_torque with I / hold_time precomputed)
         t_fric = 0.0
         if tb > 0.0:
@@ -599,14 +609,16 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
         sum_n += xi * fyv - yi * fxv + mz
         wk[_W_FY + i] = fyv
         wk[_W_FZ + i] = fz
+        # loads, gaps and friction every call (the safety checks and the controller's
+        # measurements use them), the other outputs only with ``full``
+        aux[AC_FZ + i] = fz
+        aux[AC_MU + i] = mu
+        aux[AC_GAP + i] = -pen if pen < 0.0 else 0.0
         if full:
-            aux[AC_FZ + i] = fz
             aux[AC_FX + i] = fx
             aux[AC_FY + i] = fy
             aux[AC_MZ + i] = mz
             aux[AC_KAPPA + i] = kap
-            aux[AC_MU + i] = mu
-            aux[AC_GAP + i] = -pen if pen < 0.0 else 0.0
             aux[AC_ZROAD + i] = zr
 
     # -- suspension: corner springs and dampers (force up on the body), anti-roll bars
@@ -694,10 +706,10 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
         ds[S_ZU + i] = s[S_ZUD + i]
     ds[S_PI] = dpi
 
-    # -- auxiliary outputs
+    # -- auxiliary outputs (the accelerations every call: the controller measures them)
+    aux[A_AX] = ax
+    aux[A_AY] = ay
     if full:
-        aux[A_AX] = ax
-        aux[A_AY] = ay
         aux[A_AZ] = dw
         aux[A_WIND_SPEED] = math.sqrt(wxe * wxe + wye * wye)
         aux[A_WIND_BETA] = beta_w
@@ -735,26 +747,30 @@ def steer_inputs(p, delta, inp):
     inp[I_DELTA_L] = d_l
     inp[I_DELTA_R] = d_r
     inp[I_DELTA_REAR] = d_rear
-    inp[I_COS_L] = math.cos(d_l)
-    inp[I_SIN_L] = math.sin(d_l)
-    inp[I_COS_L + 2] = math.cos(d_r)
-    inp[I_SIN_L + 2] = math.sin(d_r)
-    inp[I_COS_L + 4] = math.cos(d_rear)
-    inp[I_SIN_L + 4] = math.sin(d_rear)
+    sl, cl = fast_sincos(d_l)
+    sr, cr = fast_sincos(d_r)
+    sre, cre = fast_sincos(d_rear)
+    inp[I_COS_L] = cl
+    inp[I_SIN_L] = sl
+    inp[I_COS_L + 2] = cr
+    inp[I_SIN_L + 2] = sr
+    inp[I_COS_L + 4] = cre
+    inp[I_SIN_L + 4] = sre
     return delta
 
 
 @njit(cache=True, error_model="numpy")
 def _kinematic_aux(s, aux):
     """The outputs that follow from the state alone: speed, sideslip and the slip angles
-    ``alpha = atan(tan_alpha)`` of the transient lateral slips (evaluated at output only)."""
+    ``alpha = atan(tan_alpha)`` of the transient lateral slips (evaluated at output only;
+    the polynomial atan/atan2 of :mod:`vehdyn._polymath`, within 4 ulp of libm's)."""
     for i in range(4):
-        aux[AC_ALPHA + i] = math.atan(s[S_TANA + i])
+        aux[AC_ALPHA + i] = fast_atan(s[S_TANA + i])
     u = s[S_U]
     v = s[S_V]
     speed = math.sqrt(u * u + v * v)
     aux[A_SPEED] = speed
-    aux[A_BETA] = math.atan2(v, u) if speed > 1e-3 else 0.0
+    aux[A_BETA] = fast_atan2(v, u) if speed > 1e-3 else 0.0
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, inline="always")
@@ -869,7 +885,7 @@ def _run(pe, tpf, tpr, road, fric, sw_open, drive, brake, cp, cmem, x0, dt, n_st
             meas[MEAS_R] = s[S_R]
             meas[MEAS_AX] = ax_prev
             meas[MEAS_AY] = ay_prev
-            meas[MEAS_BETA] = math.atan2(v, u) if speed > 1e-3 else 0.0
+            meas[MEAS_BETA] = fast_atan2(v, u) if speed > 1e-3 else 0.0
             meas[MEAS_ROLL] = s[S_PHI]
             meas[MEAS_SW_OPEN] = sw_open[k]
             meas[MEAS_MU] = mu_prev
@@ -901,7 +917,9 @@ def _run(pe, tpf, tpr, road, fric, sw_open, drive, brake, cp, cmem, x0, dt, n_st
                 th = t + h
                 dst = ks[stage]
                 ax_out = aux2
-            _rhs_inline(th, src, inp, pe, road, fric, tpf, tpr, dst, ax_out, wk, stage == 0)
+            # every auxiliary output only where a row is written (see rhs's ``full``)
+            _rhs_inline(th, src, inp, pe, road, fric, tpf, tpr, dst, ax_out, wk,
+                        stage == 0 and to_row == 0)
             if stage == 0:
                 ax_prev = aux[A_AX]
                 ay_prev = aux[A_AY]
@@ -918,6 +936,9 @@ def _run(pe, tpf, tpr, road, fric, sw_open, drive, brake, cp, cmem, x0, dt, n_st
                 status, lift_timer = _check(s, aux, pe, dt, lift_timer)
                 if status != STATUS_OK:
                     if final_row and not written and rows < n_rows_max:
+                        # the full auxiliary outputs of the state at which the run stopped
+                        # (a call, not inlined: a second copy of rhs in the loop is not worth it)
+                        rhs(t, s, inp, pe, road, fric, tpf, tpr, k4, aux, wk, True)
                         _write_row(out, rows, t, s, aux, cout[OUT_SW], cout[OUT_AFS], delta)
                         rows += 1
                     break
@@ -1033,6 +1054,7 @@ def equilibrium_residual(p, tpf, tpr, road, fric, s, inp, t):
 # the compiled loops embed the tire kernels, the friction map and the controller step
 _invalidate_stale(
     "full_vehicle",
-    ["tires/*.py", "control/kernels.py", "road/friction.py", "full_vehicle/*.py"],
+    ["tires/*.py", "_polymath.py", "control/kernels.py", "road/friction.py",
+     "full_vehicle/*.py"],
     ["full_vehicle/*.py"],
 )

@@ -11,6 +11,8 @@ import math
 
 from numba import njit
 
+from .._polymath import fast_atan2
+
 __all__ = [
     "ackermann_angles",
     "gust_window",
@@ -117,7 +119,7 @@ def aerodynamic_loads(u, v, cpsi, spsi, wx, wy, rho, area, cd, cl, cy, cn, lref,
     va = math.sqrt(v2)
     if va < 1e-9:
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    beta_w = math.atan2(vr, abs(ur))
+    beta_w = fast_atan2(vr, abs(ur))
     q = 0.5 * rho * v2
     fx = -0.5 * rho * area * cd * va * ur
     fy = -q * area * cy * beta_w
