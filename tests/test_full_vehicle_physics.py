@@ -102,12 +102,15 @@ def test_low_speed_helpers():
 
 
 def test_road_height_interpolation():
-    """Linear interpolation on the uniform grid, end values held outside."""
-    road = np.array([[0.0, 0.1, 0.3], [0.0, 0.0, 0.0]])
+    """Linear interpolation on the uniform grid, end values held outside; rows flattened."""
+    road = np.array([[0.0, 0.1, 0.3], [0.0, -0.2, -0.4]]).ravel()
     z, slope = road_height(road, 0, 10.0, 0.5, 3, 10.25)
     assert z == pytest.approx(0.05) and slope == pytest.approx(0.2)
     assert road_height(road, 0, 10.0, 0.5, 3, 9.0) == (0.0, 0.0)
     assert road_height(road, 0, 10.0, 0.5, 3, 20.0) == (0.3, 0.0)
+    z, slope = road_height(road, 1, 10.0, 0.5, 3, 10.75)  # second row
+    assert z == pytest.approx(-0.3) and slope == pytest.approx(-0.4)
+    assert road_height(road, 1, 10.0, 0.5, 3, 20.0) == (-0.4, 0.0)
 
 
 def test_friction_maps():

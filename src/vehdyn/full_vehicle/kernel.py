@@ -26,7 +26,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, types
+from llvmlite import ir as llvm_ir
+from numba import carray, njit, types
+from numba.core import cgutils
 from numba.extending import intrinsic
 
 from .._jitcache import invalidate_stale as _invalidate_stale
@@ -128,6 +130,8 @@ from .layout import (
     D_INV_TF,
     D_INV_TR,
     D_MU_TOT,
+    D_NTP_F,
+    D_NTP_R,
     D_RE_MEAN,
     D_TAN_LIM_BETA,
     D_V_EPS2,
@@ -257,7 +261,6 @@ from .physics import (
     aerodynamic_loads,
     low_speed_weight,
     road_height,
-    smooth_sign,
     wind_velocity_cs,
 )
 
@@ -299,6 +302,58 @@ def _borrowed(typingctx, arr):
         return dst._getvalue()
 
     return arr(arr), codegen
+
+
+@intrinsic
+def _ptr(typingctx, arr):
+    """The data pointer of the C-contiguous array ``arr`` as a ``CPointer`` of its dtype.
+
+    The step loop indexes its working arrays through such pointers: numba emits a call to
+    ``NRT_incref``/``NRT_decref`` whenever an array variable is bound (every argument of an
+    inlined function, every rebinding in the loop), and although the borrowed views make those
+    calls no-ops, each is a real call that spills every live floating-point register around it.
+    Pointers carry no reference count. Valid only while ``arr`` is alive; C layout only (a
+    multi-dimensional array is indexed flat, row-major)."""
+    if not isinstance(arr, types.Array) or arr.layout != "C":
+        return None
+
+    def codegen(context, builder, signature, args):
+        return context.make_array(arr)(context, builder, value=args[0]).data
+
+    return types.CPointer(arr.dtype)(arr), codegen
+
+
+@intrinsic
+def _smooth_sign4(typingctx, x0, x1, x2, x3, eps):
+    """:func:`~vehdyn.full_vehicle.physics.smooth_sign` of four values in one vector square
+    root and one vector division (``<4 x double>``: a single AVX instruction each), the same
+    IEEE operations as the scalar function, hence the same results bit for bit. (numba
+    compiles with LLVM's SLP vectoriser off, so four scalar calls side by side stay four.)"""
+    f64 = types.float64
+    if not all(isinstance(a, types.Float) for a in (x0, x1, x2, x3, eps)):
+        return None
+
+    def codegen(context, builder, signature, args):
+        dbl = llvm_ir.DoubleType()
+        vt = llvm_ir.VectorType(dbl, 4)
+        i32 = llvm_ir.IntType(32)
+        v = llvm_ir.Constant(vt, llvm_ir.Undefined)
+        for i in range(4):
+            v = builder.insert_element(v, args[i], llvm_ir.Constant(i32, i))
+        e2 = builder.fmul(args[4], args[4])
+        ev = llvm_ir.Constant(vt, llvm_ir.Undefined)
+        for i in range(4):
+            ev = builder.insert_element(ev, e2, llvm_ir.Constant(i32, i))
+        sq = builder.fadd(builder.fmul(v, v), ev)
+        sqrt_v4 = cgutils.get_or_insert_function(builder.module,
+                                                 llvm_ir.FunctionType(vt, [vt]),
+                                                 "llvm.sqrt.v4f64")
+        root = builder.call(sqrt_v4, [sq])
+        q = builder.fdiv(v, root)
+        parts = [builder.extract_element(q, llvm_ir.Constant(i32, i)) for i in range(4)]
+        return context.make_tuple(builder, signature.return_type, parts)
+
+    return types.UniTuple(f64, 4)(f64, f64, f64, f64, f64), codegen
 
 
 @intrinsic
@@ -352,8 +407,8 @@ def derived_parameters_into(p, q):
     q[D_RE_MEAN] = 0.25 * (p[C_RE] + p[C_RE + 1] + p[C_RE + 2] + p[C_RE + 3])
     q[D_DRAG] = 0.5 * p[P_RHO] * p[P_AREA] * p[P_CD]
     q[D_V_EPS2] = p[P_V_EPS] * p[P_V_EPS]
-    q[D_V_EPS2 + 1] = 0.0
-    q[D_V_EPS2 + 2] = 0.0
+    q[D_NTP_F] = 0.0  # set with the tire parameters (integrate_into)
+    q[D_NTP_R] = 0.0
     split_d = p[P_SPLIT_DRIVE_F]
     split_b = p[P_SPLIT_BRAKE_F]
     for i in range(4):
@@ -378,28 +433,30 @@ _linear_inline = njit(inline="always", error_model="numpy")(linear_kernel.py_fun
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _tire(code, tp, fz, tan_a, kappa, vx, mu):
+def _tire(code, tp, ntp, fz, tan_a, kappa, vx, mu):
     """The tire model ``code`` of :func:`vehdyn.tires.kernels.tire_forces_kernel` at the
-    transient lateral slip ``tan_a = tan(alpha)``, calling the plain models' kernels directly
-    (no parameter slice, hence no reference counting per call). Dugoff and brush, which use
-    only ``tan(alpha)``, take ``tan_a`` as it is; the others get ``alpha = atan(tan_a)``; the
-    friction-limit wrappers (codes 6 and 7) go through ``tire_forces_kernel``."""
+    transient lateral slip ``tan_a = tan(alpha)``, calling the plain models' kernels directly.
+    ``tp`` is the data pointer of the model's ``ntp`` kernel parameters: the Dugoff and linear
+    kernels (inlined) index it directly; the others get an array view of it (``carray``, no
+    copy). Dugoff and brush, which use only ``tan(alpha)``, take ``tan_a`` as it is; the others
+    get ``alpha = atan(tan_a)``; the friction-limit wrappers (codes 6 and 7) go through
+    ``tire_forces_kernel``."""
     if not fz > 0.0:
         return 0.0, 0.0, 0.0
     if code == CODE_DUGOFF:
         return _dugoff_tan_inline(tp, fz, tan_a, kappa, 0.0, vx, mu)
     if code == CODE_BRUSH:
-        return brush_kernel_tan(tp, fz, tan_a, kappa, 0.0, vx, mu)
+        return brush_kernel_tan(carray(tp, ntp), fz, tan_a, kappa, 0.0, vx, mu)
     alpha = fast_atan(tan_a)
     if code == CODE_LINEAR:
         return _linear_inline(tp, fz, alpha, kappa, 0.0, vx, mu)
     if code == CODE_MF:
-        return mf_kernel(tp, fz, alpha, kappa, 0.0, vx, mu)
+        return mf_kernel(carray(tp, ntp), fz, alpha, kappa, 0.0, vx, mu)
     if code == CODE_MF87:
-        return mf87_kernel(tp, fz, alpha, kappa, 0.0, vx, mu)
+        return mf87_kernel(carray(tp, ntp), fz, alpha, kappa, 0.0, vx, mu)
     if code == CODE_BURCKHARDT:
-        return burckhardt_kernel(tp, fz, alpha, kappa, 0.0, vx, mu)
-    return tire_forces_kernel(code, tp, fz, alpha, kappa, 0.0, vx, mu)
+        return burckhardt_kernel(carray(tp, ntp), fz, alpha, kappa, 0.0, vx, mu)
+    return tire_forces_kernel(code, carray(tp, ntp), fz, alpha, kappa, 0.0, vx, mu)
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST)
@@ -435,9 +492,12 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
 
     ``inp`` holds the held inputs (mean front road-wheel angle, scripted drive and brake
     torques), ``p`` the packed parameters extended by :func:`derived_parameters`, ``road`` the
-    two wheel-track height rows, ``fric`` the packed friction map, ``tpf``/``tpr`` the
-    front/rear tire kernel parameters, ``wk`` a scratch array of ``_N_WORK`` floats (it
-    returns the cos and sin of the yaw angle in ``wk[_W_CPSI]``, ``wk[_W_SPSI]``).
+    two wheel-track height rows flattened (row-major), ``fric`` the packed friction map,
+    ``tpf``/``tpr`` data pointers (:func:`_ptr`) of the front/rear tire kernel parameters
+    (their lengths in ``p[D_NTP_F]``, ``p[D_NTP_R]``), ``wk`` a scratch array of
+    ``_N_WORK`` floats (it
+    returns the cos and sin of the yaw angle in ``wk[_W_CPSI]``, ``wk[_W_SPSI]``). The other
+    array arguments may be 1-d arrays or data pointers.
     ``full=False`` writes only the auxiliary outputs that the safety checks and the
     controller's measurements need (wheel loads, gaps, friction, accelerations): the step loop
     asks for all of them only at output instants. The slip
@@ -529,16 +589,17 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
     v_eps = p[P_V_EPS]
     code_f = int(p[P_TIRE_CODE_F])
     code_r = int(p[P_TIRE_CODE_R])
-    # smooth_sign(omega R_e, v_eps) of the four wheels side by side (outside the corner loop),
-    # so that LLVM packs them into one vector square root and one vector division
-    vr0 = s[S_OMEGA] * p[C_RE]
-    vr1 = s[S_OMEGA + 1] * p[C_RE + 1]
-    vr2 = s[S_OMEGA + 2] * p[C_RE + 2]
-    vr3 = s[S_OMEGA + 3] * p[C_RE + 3]
-    wk[_W_SSG] = smooth_sign(vr0, v_eps)
-    wk[_W_SSG + 1] = smooth_sign(vr1, v_eps)
-    wk[_W_SSG + 2] = smooth_sign(vr2, v_eps)
-    wk[_W_SSG + 3] = smooth_sign(vr3, v_eps)
+    ntp_f = int(p[D_NTP_F])
+    ntp_r = int(p[D_NTP_R])
+    # smooth_sign(omega R_e, v_eps) of the four wheels (rolling resistance) in one vector
+    # square root and division, outside the corner loop
+    ss0, ss1, ss2, ss3 = _smooth_sign4(s[S_OMEGA] * p[C_RE], s[S_OMEGA + 1] * p[C_RE + 1],
+                                       s[S_OMEGA + 2] * p[C_RE + 2],
+                                       s[S_OMEGA + 3] * p[C_RE + 3], v_eps)
+    wk[_W_SSG] = ss0
+    wk[_W_SSG + 1] = ss1
+    wk[_W_SSG + 2] = ss2
+    wk[_W_SSG + 3] = ss3
     for i in range(4):
         xi = p[C_X + i]
         yi = p[C_Y + i]
@@ -578,10 +639,9 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
         avx = abs(vxw)
         ds[S_KAPPA + i] = (vsx - avx * kap) * p[DC_INV_SIGK + i]
         ds[S_TANA + i] = (vyw - avx * tan_a) * p[DC_INV_SIGA + i]
-        if i < 2:
-            fx, fy, mz = _tire(code_f, tpf, fz, tan_a, kap, vxw, mu)
-        else:
-            fx, fy, mz = _tire(code_r, tpr, fz, tan_a, kap, vxw, mu)
+        front = i < 2  # one call site: the axle's model, parameter pointer and length
+        fx, fy, mz = _tire(code_f if front else code_r, tpf if front else tpr,
+                           ntp_f if front else ntp_r, fz, tan_a, kap, vxw, mu)
         # low-speed damping of the transient slips (Pacejka 8.6.2), faded out above v_low
         if avx < v_low and fz > 0.0:
             wl = low_speed_weight(vxw, v_low)
@@ -774,14 +834,13 @@ def _kinematic_aux(s, aux):
 
 
 @njit(cache=True, error_model="numpy", fastmath=_FAST, inline="always")
-def _finite_sum(s):
-    """Sum of the state in four independent chains (a NaN or an infinity makes it non-finite;
-    the fast-math flags exclude "nnan"/"ninf", and the caller tests the bits)."""
+def _finite_sum(s, n):
+    """Sum of the ``n`` state values in four independent chains (a NaN or an infinity makes
+    it non-finite; the fast-math flags exclude "nnan"/"ninf", and the caller tests the bits)."""
     a0 = 0.0
     a1 = 0.0
     a2 = 0.0
     a3 = 0.0
-    n = s.size
     j = 0
     while j + 4 <= n:
         a0 += s[j]
@@ -802,7 +861,7 @@ def _check(s, aux, p, dt, lift_timer):
     ``p`` is the extended parameter array (:func:`derived_parameters`); the sideslip test
     ``|atan2(v, |u|)| > beta_max`` is evaluated as ``|v| > tan(beta_max) |u|``.
     """
-    if not _is_finite_bits(_finite_sum(s)):  # a NaN or an infinity anywhere
+    if not _is_finite_bits(_finite_sum(s, N_STATE)):  # a NaN or an infinity anywhere
         return STATUS_NAN, lift_timer
     u = s[S_U]
     v = s[S_V]
@@ -843,15 +902,29 @@ def _write_row(out, row, t, s, aux, sw, afs, delta):
 
 
 @njit(cache=True, error_model="numpy", nogil=True, boundscheck=False, fastmath=_FAST)
-def _run(pe, tpf, tpr, road, fric, sw_open, drive, brake, cp, cmem, x0, dt, n_steps,
-         out_every, method, out, final_row, s, ks, tmp, aux, aux2, wk, meas, cout, inp):
-    """:func:`integrate` on caller-provided working arrays (``pe`` the extended parameters;
-    ``ks`` the ``(4, N_STATE)`` RK4 stage derivatives)."""
-    k1 = ks[0]
-    k2 = ks[1]
-    k3 = ks[2]
-    k4 = ks[3]
-    s[:] = x0
+def _run(pe_a, tpf_a, tpr_a, road_a, fric_a, sw_open, drive, brake, cp, cmem, x0, dt, n_steps,
+         out_every, method, out, final_row, s_a, ks, tmp_a, aux_a, aux2_a, wk_a, meas, cout,
+         inp_a):
+    """:func:`integrate` on caller-provided working arrays (``pe_a`` the extended parameters;
+    ``ks`` the ``(4, N_STATE)`` RK4 stage derivatives). The loop works on data pointers
+    (:func:`_ptr`) of the arrays that rhs, the checks and the steering use."""
+    pe = _ptr(pe_a)
+    tpf = _ptr(tpf_a)
+    tpr = _ptr(tpr_a)
+    road = _ptr(road_a)
+    fric = _ptr(fric_a)
+    s = _ptr(s_a)
+    tmp = _ptr(tmp_a)
+    aux = _ptr(aux_a)
+    aux2 = _ptr(aux2_a)
+    wk = _ptr(wk_a)
+    inp = _ptr(inp_a)
+    k1 = _ptr(ks[0])
+    k2 = _ptr(ks[1])
+    k3 = _ptr(ks[2])
+    k4 = _ptr(ks[3])
+    for j in range(N_STATE):
+        s[j] = x0[j]
     ratio = pe[P_STEER_RATIO]
     passthrough = int(cp[0]) == CODE_PASSTHROUGH
     ax_prev = 0.0
@@ -910,12 +983,12 @@ def _run(pe, tpf, tpr, road, fric, sw_open, drive, brake, cp, cmem, x0, dt, n_st
                 ax_out = aux
             else:
                 h = dt if stage == 3 else 0.5 * dt
-                kp = ks[stage - 1]
+                kp = k1 if stage == 1 else (k2 if stage == 2 else k3)
                 for j in range(N_STATE):
                     tmp[j] = s[j] + h * kp[j]
                 src = tmp
                 th = t + h
-                dst = ks[stage]
+                dst = k2 if stage == 1 else (k3 if stage == 2 else k4)
                 ax_out = aux2
             # every auxiliary output only where a row is written (see rhs's ``full``)
             _rhs_inline(th, src, inp, pe, road, fric, tpf, tpr, dst, ax_out, wk,
@@ -1000,6 +1073,8 @@ def integrate_into(p, tpf, tpr, road, fric, sw_open, drive, brake, cp, cmem, x0,
     the extended parameters) and ``work`` (``N_LOOP_WORK`` floats); a batch allocates them
     once per thread and reuses them for all its runs."""
     derived_parameters_into(p, pe)
+    pe[D_NTP_F] = tpf.size
+    pe[D_NTP_R] = tpr.size
     work[:] = 0.0
     return _run_borrowed(pe, tpf, tpr, road, fric, sw_open, drive, brake, cp, cmem, x0, dt,
                          n_steps, out_every, method, out, final_row, work)
@@ -1043,10 +1118,12 @@ def equilibrium_residual(p, tpf, tpr, road, fric, s, inp, t):
     wk = np.zeros(_N_WORK)
     full = np.zeros(N_INPUT)
     pe = derived_parameters(p)
+    pe[D_NTP_F] = tpf.size
+    pe[D_NTP_R] = tpr.size
     steer_inputs(pe, inp[I_DELTA], full)
     full[I_DRIVE] = inp[I_DRIVE]
     full[I_BRAKE] = inp[I_BRAKE]
-    rhs(t, s, full, pe, road, fric, tpf, tpr, ds, aux, wk)
+    rhs(t, s, full, pe, road.reshape(road.size), fric, _ptr(tpf), _ptr(tpr), ds, aux, wk)
     _kinematic_aux(s, aux)
     return ds, aux
 

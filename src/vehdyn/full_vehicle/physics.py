@@ -179,18 +179,20 @@ def brake_friction_torque(t_brake, t_other, inertia, omega, hold_time):
 def road_height(road, row, x0, dx, n, x):
     """Road height and slope at distance ``x`` from a uniform-grid profile row (linear interp).
 
-    ``road[row, :]`` holds the heights at ``x0 + k dx``; beyond the ends the end value holds
-    (slope 0). Returns ``(z, dz/dx)``.
+    ``road`` holds the wheel-track rows of ``n`` heights each, flattened row-major (a 1-d
+    array or a data pointer: the row ``row`` is ``road[row * n : (row + 1) * n]``), at
+    ``x0 + k dx``; beyond the ends the end value holds (slope 0). Returns ``(z, dz/dx)``.
     """
+    o = row * n
     s = (x - x0) / dx
     if s <= 0.0:
-        return road[row, 0], 0.0
+        return road[o], 0.0
     k = int(s)
     if k >= n - 1:
-        return road[row, n - 1], 0.0
+        return road[o + n - 1], 0.0
     f = s - k
-    z0 = road[row, k]
-    z1 = road[row, k + 1]
+    z0 = road[o + k]
+    z1 = road[o + k + 1]
     return z0 + f * (z1 - z0), (z1 - z0) / dx
 
 
