@@ -786,8 +786,8 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
     return va
 
 
-# rhs inlined (numba IR) at the one call site of the step loop: a call would pass its eleven
-# arrays as 77 words
+# rhs inlined (numba IR) at the one call site of the step loop, so that LLVM schedules the
+# right-hand side, the checks and the update as one body (the loop passes data pointers)
 _rhs_inline = njit(inline="always", error_model="numpy", nogil=True, boundscheck=False,
                    fastmath=_FAST)(rhs.py_func)
 
