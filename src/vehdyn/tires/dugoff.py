@@ -82,6 +82,11 @@ def _slides_slip(kappa):
 
 
 def _as_table(name, value, loads):
+    if loads is None and isinstance(value, (int, float)):  # the common scalar, without numpy
+        v = float(value)
+        if not (math.isfinite(v) and v > 0.0):
+            raise ParameterError(name, value, "must be a positive number or a list of them")
+        return np.array([0.0]), np.array([v])
     if isinstance(value, (str, bytes)) or value is None:
         raise ParameterError(name, value, "must be a positive number or a list of them")
     try:
