@@ -495,9 +495,8 @@ def rhs(t, s, inp, p, road, fric, tpf, tpr, ds, aux, wk, full=True):
     two wheel-track height rows flattened (row-major), ``fric`` the packed friction map,
     ``tpf``/``tpr`` data pointers (:func:`_ptr`) of the front/rear tire kernel parameters
     (their lengths in ``p[D_NTP_F]``, ``p[D_NTP_R]``), ``wk`` a scratch array of
-    ``_N_WORK`` floats (it
-    returns the cos and sin of the yaw angle in ``wk[_W_CPSI]``, ``wk[_W_SPSI]``). The other
-    array arguments may be 1-d arrays or data pointers.
+    ``_N_WORK`` floats (it returns the cos and sin of the yaw angle in ``wk[_W_CPSI]``,
+    ``wk[_W_SPSI]``). The other array arguments may be 1-d arrays or data pointers.
     ``full=False`` writes only the auxiliary outputs that the safety checks and the
     controller's measurements need (wheel loads, gaps, friction, accelerations): the step loop
     asks for all of them only at output instants. The slip
