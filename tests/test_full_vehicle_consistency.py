@@ -160,3 +160,30 @@ def test_grade_and_bank_statics():
     assert abs(end["vy"]) < 1e-4 and abs(end["y"]) < 0.01
     # the body leans toward the low (right) side: right side down is positive roll in ISO
     assert end["roll"] > 0.0
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+def test_step_loop_stops_on_a_non_finite_value_in_any_state(bad):
+    """The step loop's NaN/infinity test (bit patterns, OR over the state) catches a
+    non-finite value in every one of the states at the very first step, and a state of
+    large but finite values is not mistaken for one."""
+    from vehdyn.full_vehicle.kernel import integrate
+    from vehdyn.full_vehicle.model import _setup
+
+    scn = Scenario(vehicle="thesis-sedan", duration=0.01, speed=20.0)
+    p, tpf, tpr, road, fric, sw, drv, brk, cp, cmem, x0, method = _setup(scn)
+    out = np.zeros((scn.n_steps // scn.output_every + 2, L.N_OUT_COLS))
+    for j in range(L.N_STATE):
+        x = x0.copy()
+        x[j] = bad
+        status, k, rows = integrate(p, tpf, tpr, road, fric, sw, drv, brk, cp, cmem.copy(),
+                                    x, scn.dt, scn.n_steps, scn.output_every, method, out)
+        assert (status, k) == (L.STATUS_NAN, 0), j
+    status, k, _ = integrate(p, tpf, tpr, road, fric, sw, drv, brk, cp, cmem.copy(), x0,
+                             scn.dt, scn.n_steps, scn.output_every, method, out)
+    assert (status, k) == (L.STATUS_OK, scn.n_steps)
+    x = x0.copy()
+    x[L.S_X] = 1e300  # far down the road: finite, so no NaN stop
+    status, k, _ = integrate(p, tpf, tpr, road, fric, sw, drv, brk, cp, cmem.copy(), x,
+                             scn.dt, scn.n_steps, scn.output_every, method, out)
+    assert status != L.STATUS_NAN

@@ -371,13 +371,6 @@ def _float_bits(typingctx, x):
 _EXP_MASK = 0x7FF0000000000000
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _is_finite_bits(x):
-    """``math.isfinite(x)`` on the bit pattern (exponent not all ones), so that no fast-math
-    flag of an inlining caller can fold the test away."""
-    return (_float_bits(x) & _EXP_MASK) != _EXP_MASK
-
-
 @njit(cache=True, error_model="numpy")
 def derived_parameters(p):
     """Packed parameters extended by the per-run constants of the right-hand side.
@@ -832,25 +825,15 @@ def _kinematic_aux(s, aux):
     aux[A_BETA] = fast_atan2(v, u) if speed > 1e-3 else 0.0
 
 
-@njit(cache=True, error_model="numpy", fastmath=_FAST, inline="always")
-def _finite_sum(s, n):
-    """Sum of the ``n`` state values in four independent chains (a NaN or an infinity makes
-    it non-finite; the fast-math flags exclude "nnan"/"ninf", and the caller tests the bits)."""
-    a0 = 0.0
-    a1 = 0.0
-    a2 = 0.0
-    a3 = 0.0
-    j = 0
-    while j + 4 <= n:
-        a0 += s[j]
-        a1 += s[j + 1]
-        a2 += s[j + 2]
-        a3 += s[j + 3]
-        j += 4
-    while j < n:
-        a0 += s[j]
-        j += 1
-    return (a0 + a1) + (a2 + a3)
+@njit(cache=True, error_model="numpy", inline="always")
+def _all_finite(s, n):
+    """True if none of the ``n`` state values is a NaN or an infinity, tested on the bit
+    patterns (exponent all ones) with an OR over the values: integer operations that LLVM
+    vectorises and that no fast-math flag of an inlining caller can fold away."""
+    bad = 0
+    for j in range(n):
+        bad |= (_float_bits(s[j]) & _EXP_MASK) == _EXP_MASK
+    return bad == 0
 
 
 @njit(cache=True, error_model="numpy", boundscheck=False, inline="always")
@@ -860,7 +843,7 @@ def _check(s, aux, p, dt, lift_timer):
     ``p`` is the extended parameter array (:func:`derived_parameters`); the sideslip test
     ``|atan2(v, |u|)| > beta_max`` is evaluated as ``|v| > tan(beta_max) |u|``.
     """
-    if not _is_finite_bits(_finite_sum(s, N_STATE)):  # a NaN or an infinity anywhere
+    if not _all_finite(s, N_STATE):  # a NaN or an infinity anywhere
         return STATUS_NAN, lift_timer
     u = s[S_U]
     v = s[S_V]
