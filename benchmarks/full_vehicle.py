@@ -70,7 +70,7 @@ def single_run(integrator: str, repeats: int = 15, dt: float = 1e-3,
 
 
 def batch(n_runs: int, integrator: str, dt: float = 1e-3,
-          repeats: int = 3) -> tuple[float, float, int]:
+          repeats: int = 5) -> tuple[float, float, int]:
     """Wall time of the compiled batch and of the whole call, and the number of failed runs."""
     rng = np.random.default_rng(1)
     car = vd.load_vehicle("thesis-sedan")
@@ -90,7 +90,9 @@ def batch(n_runs: int, integrator: str, dt: float = 1e-3,
         scns.append(base.replace(vehicle=v, speed=u, target_speed=u))
     simulate_many(scns[:4])  # compile / load the cache
     wall = total = math.inf
-    for _ in range(repeats):  # best of a few: the first parallel call also starts the threads
+    # best of a few: the first parallel call also starts the threads, and on a shared or
+    # virtual machine a neighbour's burst can slow one repetition by 10-20 %
+    for _ in range(repeats):
         t0 = time.perf_counter()
         res = simulate_many(scns)
         total = min(total, time.perf_counter() - t0)
@@ -128,7 +130,7 @@ def main() -> None:
         wall, total, failed = batch(args.runs, integ)
         veh_s = args.runs * sim_t
         print(f"batch of {args.runs} runs ({integ}, 1 ms, output every 10 ms), {n_threads} "
-              f"threads, best of 3: compiled batch {wall:6.2f} s = "
+              f"threads, best of 5: compiled batch {wall:6.2f} s = "
               f"{veh_s / wall:6.0f} vehicle-s per s; "
               f"with Python set-up {veh_s / total:6.0f} vehicle-s per s; {failed} stopped by "
               f"limits; {_load()}")
