@@ -181,14 +181,17 @@ def test_controller_hook_contract():
 
 def test_ackermann_steers_the_inner_wheel_more():
     """Steering with Ackermann = 1: in a left turn the left (inner) wheel steers more, and the
-    per-wheel angles satisfy cot(d_r) - cot(d_l) = t/L."""
+    per-wheel angles put both wheels' axes through one turn centre on the rear-axle line,
+    at the radius L / tan(delta) of the mean road-wheel angle."""
     car = CAR.replace(steering=CAR.steering.replace(ackermann=1.0))
     res = simulate(Scenario(vehicle=car, speed=10.0, duration=2.0,
                             steering=ramp_step(math.radians(90), 0.2, 0.3)))
     dl, dr = res["steer_fl"][-1], res["steer_fr"][-1]
     assert dl > dr > 0.0
-    assert 1 / math.tan(dr) - 1 / math.tan(dl) == pytest.approx(car.front.track / car.wheelbase,
-                                                                rel=1e-6)
+    # the two front wheels' axes meet on the rear-axle line at R = L / tan(mean angle)
+    radius = car.wheelbase / math.tan(res["steer_front"][-1])
+    assert 0.5 * car.front.track + car.wheelbase / math.tan(dl) == pytest.approx(radius, rel=1e-6)
+    assert -0.5 * car.front.track + car.wheelbase / math.tan(dr) == pytest.approx(radius, rel=1e-6)
 
 
 @pytest.mark.parametrize("ackermann", [0.0, 1.0])

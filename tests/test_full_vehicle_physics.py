@@ -37,13 +37,18 @@ from vehdyn.road.friction import (
     wheelbase=st.floats(2.0, 4.0),
 )
 def test_full_ackermann_satisfies_the_geometric_condition(delta, track, wheelbase):
-    """Slides, Low-Speed Turning / Gillespie 6.1: full Ackermann has cot(d_o) - cot(d_i) = t/L.
+    """Slides, Low-Speed Turning / Gillespie 6.1: full Ackermann puts the turn centre of both
+    front wheels on the rear-axle line (hence cot(d_o) - cot(d_i) = t/L), at L / tan(delta).
 
     In a left turn (delta > 0) the left wheel is the inner one.
     """
     d_l, d_r = ackermann_angles(delta, 1.0, track, wheelbase)
     assert d_l > delta > d_r
-    assert 1.0 / math.tan(d_r) - 1.0 / math.tan(d_l) == pytest.approx(track / wheelbase, rel=1e-9)
+    # both wheels' axes meet on the rear-axle line at the turn radius R = L / tan(delta) of the
+    # mean angle: the left wheel (y = +t/2) reaches x = 0 at y = t/2 + L / tan(d_l)
+    radius = wheelbase / math.tan(delta)
+    assert 0.5 * track + wheelbase / math.tan(d_l) == pytest.approx(radius, rel=1e-9)
+    assert -0.5 * track + wheelbase / math.tan(d_r) == pytest.approx(radius, rel=1e-9)
     # parallel steer and the blend
     assert ackermann_angles(delta, 0.0, track, wheelbase) == (delta, delta)
     h_l, h_r = ackermann_angles(delta, 0.5, track, wheelbase)
