@@ -41,8 +41,9 @@ def test_loop_forces_equal_the_models_own_forces(model):
                    target_speed=20.0, steering=ramp_step(math.radians(60.0), 0.2))
     res = simulate(scn)
     assert np.max(np.abs(res["lateral_acceleration"])) > 2.0  # the tires do work
-    for c, axle in zip(CORNERS, (car.front, car.front, car.rear, car.rear)):
-        tire = from_spec(axle.tire)
+    for c, axle, side in zip(CORNERS, (car.front, car.front, car.rear, car.rear),
+                             ("left", "right", "left", "right")):
+        tire = from_spec(axle.tire).mounted(side)  # a LEFT .tir file mirrored on the right
         fz = np.asarray(res[f"fz_{c}"])
         alpha = np.asarray(res[f"slip_angle_{c}"])
         kappa = np.asarray(res[f"slip_ratio_{c}"])
@@ -60,3 +61,18 @@ def test_loop_forces_equal_the_models_own_forces(model):
         assert np.max(np.abs(ref_fy)) > 500.0
         # thesis-sedan's wheels lean with the body (camber gain 0): gamma = roll
         np.testing.assert_allclose(gamma, res["roll"], rtol=0, atol=1e-12)
+
+
+def test_tir_car_driven_straight_does_not_drift():
+    """Issue 11: the shipped MF 6.1 file describes a LEFT tire (TYRESIDE) whose offsets give
+    -143 N of side force at zero slip; unmirrored on the right wheels, a car steered straight
+    drifted (0.2 deg of heading, 3 cm in 5 s at 25 m/s). Mounted by side, the right tires are
+    mirrored: each axle's side forces cancel and the car does not drift beyond 1 mm in 5 s."""
+    car = _vehicle("tir")
+    res = simulate(Scenario(vehicle=car, duration=5.0, speed=25.0, target_speed=25.0))
+    assert np.max(np.abs(res.array("y"))) < 1e-3
+    assert abs(res.array("heading")[-1]) < 1e-5
+    for left, right in (("fl", "fr"), ("rl", "rr")):
+        fl, fr = res.array(f"fy_{left}")[-1], res.array(f"fy_{right}")[-1]
+        assert abs(fl) > 50.0  # the file's own offsets (ply steer, conicity)
+        assert fr == pytest.approx(-fl, rel=1e-9)

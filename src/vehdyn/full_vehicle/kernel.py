@@ -116,7 +116,7 @@ from .physics import (
     wheel_spin_acceleration,
     wind_velocity_cs,
 )
-from .tire_set import FAMILY_GENERIC, FAMILY_PLAIN, tire_set_forces
+from .tire_set import FAMILY_GENERIC, FAMILY_MF, FAMILY_PLAIN, tire_set_forces
 
 __all__ = ["rhs", "steer_inputs", "kinematic_outputs", "WORK_DTYPE", "derivative"]
 
@@ -500,6 +500,11 @@ def _derivative_plain(P, tcode, tpar, road, fric, s, inp, t, W):
 
 
 @njit(cache=True, error_model="numpy")
+def _derivative_mf(P, tcode, tpar, road, fric, s, inp, t, W):
+    return _derivative(P, FAMILY_MF, tcode, tpar, road, fric, s, inp, t, W)
+
+
+@njit(cache=True, error_model="numpy")
 def _derivative_generic(P, tcode, tpar, road, fric, s, inp, t, W):
     return _derivative(P, FAMILY_GENERIC, tcode, tpar, road, fric, s, inp, t, W)
 
@@ -513,7 +518,8 @@ def derivative(P, tires, road, fric, s, delta=0.0, drive=0.0, brake=0.0, v_targe
     tfam, tcode, tpar = tires
     W = np.zeros(1, WORK_DTYPE)
     inp = np.array([delta, drive, brake, v_target, a_target], dtype=np.float64)
-    fn = _derivative_plain if int(tfam) == FAMILY_PLAIN else _derivative_generic
+    fn = {FAMILY_PLAIN: _derivative_plain, FAMILY_MF: _derivative_mf}.get(int(tfam),
+                                                                         _derivative_generic)
     return fn(P.reshape(1)[0] if np.ndim(P) == 0 else P, tcode,
                        np.ascontiguousarray(tpar, dtype=np.float64),
                        np.ascontiguousarray(road, dtype=np.float64).reshape(-1),

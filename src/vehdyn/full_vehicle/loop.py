@@ -80,7 +80,7 @@ from .layout import (
     STATUS_SPIN_OUT,
     STATUS_WHEEL_LIFT,
 )
-from .tire_set import FAMILY_GENERIC, FAMILY_PLAIN
+from .tire_set import FAMILY_GENERIC, FAMILY_MF, FAMILY_PLAIN
 
 __all__ = ["integrate", "run_batch", "new_work", "RUN_BATCH"]
 
@@ -315,6 +315,15 @@ def integrate_into_plain(P, tcode, tpar, road, fric, sw_open, drive, brake, vtar
 
 
 @njit(cache=True, error_model="numpy", nogil=True, fastmath=FAST)
+def integrate_into_mf(P, tcode, tpar, road, fric, sw_open, drive, brake, vtarget, cp, cmem, x0,
+                      dt, n_steps, out_every, method, out, final_row, W):
+    """The step loop for Magic Formula property files on all four wheels."""
+    return _integrate_into(P, FAMILY_MF, tcode, tpar, road, fric, sw_open, drive, brake,
+                           vtarget, cp, cmem, x0, dt, n_steps, out_every, method, out,
+                           final_row, W)
+
+
+@njit(cache=True, error_model="numpy", nogil=True, fastmath=FAST)
 def integrate_into_generic(P, tcode, tpar, road, fric, sw_open, drive, brake, vtarget, cp, cmem,
                            x0, dt, n_steps, out_every, method, out, final_row, W):
     """The step loop for any tire model (the compiled dispatch of the tire registry)."""
@@ -364,6 +373,14 @@ def run_batch_plain(P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt
 
 
 @njit(parallel=True, cache=True, nogil=True)
+def run_batch_mf(P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps, every,
+                 method, final_row, sel, out_sel, status, kstop, nrows, chunk):
+    """The runs of Magic Formula property files on all four wheels: :func:`_run_batch`."""
+    _run_batch(integrate_into_mf, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt,
+               n_steps, every, method, final_row, sel, out_sel, status, kstop, nrows, chunk)
+
+
+@njit(parallel=True, cache=True, nogil=True)
 def run_batch_generic(P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps,
                       every, method, final_row, sel, out_sel, status, kstop, nrows, chunk):
     """The runs of any tire model (the tire registry's dispatch): :func:`_run_batch`."""
@@ -372,7 +389,8 @@ def run_batch_generic(P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, 
 
 
 #: The compiled runs of each tire family (:mod:`vehdyn.full_vehicle.tire_set`).
-RUN_BATCH = {FAMILY_PLAIN: run_batch_plain, FAMILY_GENERIC: run_batch_generic}
+RUN_BATCH = {FAMILY_PLAIN: run_batch_plain, FAMILY_MF: run_batch_mf,
+             FAMILY_GENERIC: run_batch_generic}
 
 
 def run_batch(P, tfam, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps,

@@ -369,6 +369,11 @@ def unsprung_equations(P, fz, fyv, q_wheel, ay: float) -> np.ndarray:
     return dzud
 
 
+def _mounted(model, side):
+    mount = getattr(model, "mounted", None)
+    return mount(side) if mount is not None else model
+
+
 # ---------------------------------------------------------------- the model --------------
 class ReferenceModel:
     """The readable full vehicle of one car in one environment.
@@ -391,7 +396,10 @@ class ReferenceModel:
             self.P["road_on"], self.P["road_x0"], self.P["road_dx"] = 1.0, x0, dx
             self.P["road_n"] = rows.shape[-1]
         front, rear = from_spec(vehicle.front.tire), from_spec(vehicle.rear.tire)
-        self.tires = [front, front, rear, rear]
+        # each wheel's tire as mounted on its side (a Magic Formula file for the other side is
+        # mirrored: Fy, Mz with slip angle and camber; symmetric models as they are)
+        self.tires = [_mounted(m, side) for m, side in
+                      ((front, "left"), (front, "right"), (rear, "left"), (rear, "right"))]
 
     def derivatives(self, t: float, state: State, inputs: Inputs) -> tuple[State, dict]:
         """``(d state/dt, outputs)``: the time derivative of every state and the auxiliary

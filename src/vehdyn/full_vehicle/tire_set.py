@@ -1,126 +1,115 @@
 """The four tires of the full vehicle as one set, and the compiled path that evaluates it.
 
-:func:`pack_tire_set` turns a vehicle's front and rear tire models into ``(family, code,
-params)`` for the step loop. The *family* selects, at compile time, the code that evaluates the
-four wheels (:func:`tire_set_forces` is resolved on the family's literal value): a car on
-Dugoff, linear or brush tires compiles only those models, a car on Magic Formula property
-files the vectorised four-wheel Magic Formula, anything else the dispatch over every model of
-:func:`vehdyn.tires.kernels.tire_forces_kernel`. The loop is compiled (and cached) once per
-family the user runs; the equations are the tire models' own kernels in every case.
+:func:`pack_tire_set` packs a vehicle's front and rear tire models with
+:func:`vehdyn.tires.kernels.pack_wheel_set` (each wheel's model mounted on its side: a Magic
+Formula file whose TYRESIDE names the other side is mirrored) and adds the *family* of the set,
+which selects at compile time the code that evaluates the four wheels
+(:func:`tire_set_forces` is resolved on the family's literal value):
+
+- ``FAMILY_PLAIN``: the same small model (Dugoff, linear, brush) on all wheels, its kernel
+  inlined in a loop over the wheels;
+- ``FAMILY_MF``: Magic Formula property files on all wheels, one vectorised pass over the four;
+- ``FAMILY_GENERIC``: anything else (mixed models, MF87, Burckhardt, friction-limit wrappers)
+  through the tire registry's dispatch.
+
+The step loop is compiled (and cached) once per family the user runs, so a car on Dugoff tires
+never compiles the Magic Formula. The equations are the tire models' own in every case.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
-from numba import carray, njit, types
+from numba import njit, types
 from numba.core.errors import TypingError
 from numba.extending import overload
 
-from .._polymath import fast_atan
 from ..tires import from_spec
-from ..tires.brush import brush_kernel_tan
-from ..tires.dugoff import dugoff_kernel_tan
-from ..tires.kernels import CODE_BRUSH, CODE_DUGOFF, CODE_LINEAR, tire_forces_kernel
-from ..tires.linear import linear_kernel
-from ._intrinsics import pointer_offset
+from ..tires.kernels import (
+    _INLINE4,
+    LANES,
+    WHEELSET_MF,
+    WHEELSET_ONE,
+    _atan_entry,
+    _one_model_loop,
+    _resolve,
+    pack_wheel_set,
+    tire_forces4,
+)
+from ..tires.mf_kernels import mf_forces4
 
-__all__ = ["FAMILY_PLAIN", "FAMILY_GENERIC", "pack_tire_set", "tire_set_forces"]
+__all__ = ["FAMILY_PLAIN", "FAMILY_MF", "FAMILY_GENERIC", "pack_tire_set", "tire_set_forces"]
 
-#: Dugoff, linear and brush tires (the models of the shipped cars), inlined in the loop.
+#: The same small model (Dugoff, linear, brush) on all four wheels, inlined.
 FAMILY_PLAIN = 0
-#: Any model of the tire registry, through the compiled dispatch.
+#: Magic Formula property files on all four wheels (one vectorised pass).
+FAMILY_MF = 1
+#: Any set of the tire registry's models, through its compiled dispatch.
 FAMILY_GENERIC = 2
 
-_PLAIN_CODES = (CODE_DUGOFF, CODE_LINEAR, CODE_BRUSH)
-_HEAD = 6
-
-# the Dugoff and linear kernels inlined at numba-IR level (a call across a compiled-function
-# boundary costs a reference count and a stored tuple per tire)
-_dugoff_inline = njit(inline="always", error_model="numpy")(dugoff_kernel_tan.py_func)
-_linear_inline = njit(inline="always", error_model="numpy")(linear_kernel.py_func)
+_PLAIN_CODES = tuple(WHEELSET_ONE + e.code for e in _INLINE4)
 
 
 def pack_tire_set(vehicle) -> tuple[int, int, np.ndarray]:
-    """``(family, code, params)`` of the vehicle's four tires (fl, fr, rl, rr).
-
-    ``params`` holds a header ``[front code, rear code, front offset, rear offset, front
-    length, rear length]`` and each axle's kernel parameters (:meth:`TireModel.kernel`);
-    ``code`` is 0 (the header says the models).
-    """
-    front = from_spec(vehicle.front.tire)
-    rear = from_spec(vehicle.rear.tire)
-    cf, pf = front.kernel()
-    cr, pr = rear.kernel()
-    pf = np.ascontiguousarray(pf, dtype=np.float64)
-    pr = np.ascontiguousarray(pr, dtype=np.float64)
-    fam = FAMILY_PLAIN if cf in _PLAIN_CODES and cr in _PLAIN_CODES else FAMILY_GENERIC
-    head = [cf, cr, _HEAD, _HEAD + pf.size, pf.size, pr.size]
-    return fam, 0, np.concatenate([np.asarray(head, dtype=np.float64), pf, pr])
+    """``(family, code, params)`` of the vehicle's four tires (fl, fr, rl, rr): the wheel-set
+    code and packed parameters of :func:`vehdyn.tires.kernels.pack_wheel_set` and the family
+    of compiled code that evaluates them."""
+    code, params = pack_wheel_set(from_spec(vehicle.front.tire), from_spec(vehicle.rear.tire))
+    if code == WHEELSET_MF:
+        fam = FAMILY_MF
+    elif code in _PLAIN_CODES:
+        fam = FAMILY_PLAIN
+    else:
+        fam = FAMILY_GENERIC
+    return fam, int(code), np.ascontiguousarray(params, dtype=np.float64)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _plain_tire(code, q, n, fz, tan_a, kappa, gamma, vx, mu):
-    """One tire of the plain family (``q`` a data pointer to its ``n`` parameters)."""
-    if not fz > 0.0:
-        return 0.0, 0.0, 0.0
-    if code == CODE_DUGOFF:
-        return _dugoff_inline(q, fz, tan_a, kappa, gamma, vx, mu)
-    if code == CODE_LINEAR:
-        return _linear_inline(q, fz, fast_atan(tan_a), kappa, gamma, vx, mu)
-    return brush_kernel_tan(carray(q, n), fz, tan_a, kappa, gamma, vx, mu)
+def _plain_chain(items):
+    """The one-model loops of the plain family, chosen by the wheel-set code (a chain of
+    closures numba inlines); NaN forces for a code outside the family (never packed so)."""
+    if not items:
+        @njit(inline="always")
+        def _none(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz):
+            for i in range(LANES):
+                fx[i] = fy[i] = mz[i] = math.nan
+        return _none
+    (wcode, loop), rest = items[0], _plain_chain(items[1:])
+
+    @njit(inline="always")
+    def _link(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz):
+        if code == wcode:
+            loop(params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz)
+        else:
+            rest(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz)
+    return _link
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _generic_tire(code, q, n, fz, tan_a, kappa, gamma, vx, mu):
-    """One tire of any model (``q`` a data pointer to its ``n`` parameters); Dugoff and brush
-    take ``tan(alpha)``, the others ``alpha`` (the polynomial atan)."""
-    if not fz > 0.0:
-        return 0.0, 0.0, 0.0
-    if code == CODE_DUGOFF:
-        return _dugoff_inline(q, fz, tan_a, kappa, gamma, vx, mu)
-    if code == CODE_BRUSH:
-        return brush_kernel_tan(carray(q, n), fz, tan_a, kappa, gamma, vx, mu)
-    return tire_forces_kernel(code, carray(q, n), fz, fast_atan(tan_a), kappa, gamma, vx, mu)
+_PLAIN_SET = _plain_chain([(WHEELSET_ONE + e.code,
+                            _one_model_loop(_resolve(e, "kernel_tan")
+                                            or _atan_entry(_resolve(e, "kernel"))))
+                           for e in _INLINE4])
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _plain_set(params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz):
-    for i in range(4):
-        front = i < 2
-        c = int(params[0]) if front else int(params[1])
-        o = int(params[2]) if front else int(params[3])
-        n = int(params[4]) if front else int(params[5])
-        a, b, m = _plain_tire(c, pointer_offset(params, o), n, fz[i], tan_alpha[i], kappa[i],
-                              gamma[i], vx[i], mu[i])
-        fx[i] = a
-        fy[i] = b
-        mz[i] = m
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def _generic_set(params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz):
-    for i in range(4):
-        front = i < 2
-        c = int(params[0]) if front else int(params[1])
-        o = int(params[2]) if front else int(params[3])
-        n = int(params[4]) if front else int(params[5])
-        a, b, m = _generic_tire(c, pointer_offset(params, o), n, fz[i], tan_alpha[i], kappa[i],
-                                gamma[i], vx[i], mu[i])
-        fx[i] = a
-        fy[i] = b
-        mz[i] = m
+@njit(inline="always")
+def _mf_set(params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz):
+    mf_forces4(params, 0, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz)
+    for i in range(LANES):
+        if not fz[i] > 0.0:
+            fx[i] = 0.0 if fz[i] <= 0.0 else math.nan
+            fy[i] = fx[i]
+            mz[i] = fx[i]
 
 
 def tire_set_forces(family, code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz):
     """Forces ``fx, fy, mz`` (written into the length-4 arrays) of the four tires at their
     loads ``fz`` [N], transient slips ``tan_alpha`` and ``kappa``, inclination angles
-    ``gamma`` [rad], wheel-frame speeds ``vx`` [m/s] and road adhesion factors ``mu``;
-    ``params`` a data pointer of the packed set (:func:`pack_tire_set`).
+    ``gamma`` [rad, ISO-W], wheel-frame speeds ``vx`` [m/s] and road adhesion factors ``mu``;
+    ``params`` the packed set (:func:`pack_tire_set`, an array or its data pointer).
 
-    Compiled code only: the implementation is chosen at compile time by the literal value of
-    ``family`` (see the module docstring).
-    """
-    raise TypeError("tire_set_forces is evaluated in compiled code (the full-vehicle loop)")
+    In Python this evaluates :func:`vehdyn.tires.kernels.tire_forces4`; in compiled code the
+    implementation is chosen at compile time by the literal value of ``family``."""
+    tire_forces4(code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz)
 
 
 @overload(tire_set_forces, inline="always")
@@ -128,11 +117,16 @@ def _tire_set_forces_overload(family, code, params, fz, tan_alpha, kappa, gamma,
                               mz):
     if not isinstance(family, types.IntegerLiteral):
         raise TypingError("tire_set_forces: the tire family must be a compile-time literal")
-    if family.literal_value == FAMILY_PLAIN:
+    fam = family.literal_value
+    if fam == FAMILY_PLAIN:
         def impl(family, code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz):
-            _plain_set(params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz)
+            _PLAIN_SET(code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz)
+        return impl
+    if fam == FAMILY_MF:
+        def impl(family, code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz):
+            _mf_set(params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz)
         return impl
 
     def impl(family, code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz):
-        _generic_set(params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz)
+        tire_forces4(code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz)
     return impl
