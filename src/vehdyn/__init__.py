@@ -11,7 +11,7 @@ import importlib
 from typing import Any
 
 from . import conventions, units
-from .errors import ParameterError, SimulationError
+from .errors import ParameterError, PlausibilityWarning, SimulationError
 
 __version__ = "0.1.0"
 
@@ -46,6 +46,7 @@ _LAZY_ATTRS = {
 
 __all__ = [
     "ParameterError",
+    "PlausibilityWarning",
     "SimulationError",
     "conventions",
     "units",

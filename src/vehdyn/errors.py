@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["ParameterError", "SimulationError", "check_positive", "check_finite", "check_range"]
+__all__ = ["ParameterError", "SimulationError", "PlausibilityWarning", "check_positive",
+           "check_finite", "check_range"]
 
 
 class ParameterError(ValueError):
@@ -35,6 +36,18 @@ class ParameterError(ValueError):
         if source:
             message = f"{source}: {message}"
         super().__init__(message)
+
+
+class PlausibilityWarning(UserWarning):
+    """Data that parse and can be simulated but make little physical sense.
+
+    Issued with :func:`warnings.warn` when a parameter set is accepted although a value is
+    far outside what real vehicles have (a roll centre above the sprung mass's CG, a
+    suspension that would sag half a metre under the car's own weight, a yaw inertia a tenth
+    of a real car's). The message names the field and the value. Values that make a model
+    meaningless (a negative static load on a spring) raise :class:`ParameterError` instead.
+    Turn the warnings into errors with ``warnings.simplefilter("error", PlausibilityWarning)``.
+    """
 
 
 class SimulationError(RuntimeError):

@@ -8,6 +8,7 @@ from ..conventions import GRAVITY
 from ..errors import ParameterError
 from .base import ParamsBase, quantity
 from .parts import Aero, Axle, Driveline, Steering
+from .plausibility import check_vehicle as check_vehicle_plausibility
 from .powertrain import Powertrain
 
 __all__ = ["Vehicle"]
@@ -58,6 +59,7 @@ class Vehicle(ParamsBase):
                 self.unsprung_cg_height,
                 f"must be below cg_height ({self.cg_height:g} m)",
             )
+        check_vehicle_plausibility(self)
 
     # -- geometry and loads -------------------------------------------------------------
     @property
