@@ -18,6 +18,7 @@ __version__ = "0.1.0"
 _SUBMODULES = {
     "tires",
     "handling",
+    "io",
     "roll",
     "ride",
     "road",

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import typer
 
+from ..io import atomic_path, write_text
+
 __all__ = ["register"]
 
 
@@ -159,7 +161,8 @@ def _write_outputs(car, cycle, res, folder: Path, forward: bool) -> list[Path]:
                               **{f"road_load_{100 * gr:.0f}pct_N": ld for gr, ld in
                                  zip(d["grades"], d["road_load"], strict=True)}})
         p = folder / "performance_tractive_effort.csv"
-        table.to_csv(p, index=False)
+        with atomic_path(p) as tmp:
+            table.to_csv(tmp, index=False)
         files.append(p)
         runs = {"0-100 km/h": accelerate(pc, 0.0, 100 / 3.6),
                 "80-120 km/h": accelerate(pc, 80 / 3.6, 120 / 3.6)}
@@ -172,11 +175,12 @@ def _write_outputs(car, cycle, res, folder: Path, forward: bool) -> list[Path]:
                           folder / "performance_cycle.png"))
         files.append(save(plot_energy_breakdown(e), folder / "performance_energy.png"))
         p = folder / "performance_cycle.csv"
-        e.series.to_csv(p, index=False)
+        with atomic_path(p) as tmp:
+            e.series.to_csv(tmp, index=False)
         files.append(p)
     p = folder / "performance_summary.json"
     import json as _json
 
-    p.write_text(_json.dumps(res, indent=1))
+    write_text(p, _json.dumps(res, indent=1))
     files.append(p)
     return files

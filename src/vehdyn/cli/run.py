@@ -31,16 +31,27 @@ def register(app: typer.Typer) -> None:
         typer.echo(f"study {st.name}: {len(st.cases)} cases x {len(st.steering)} steering "
                    f"systems on {st.vehicle.name} (first run compiles the model)")
         t0 = time.perf_counter()
-        with typer.progressbar(length=total, label="running", show_pos=True) as bar:
-            last = [0]
+        sr = None
+        try:
+            with typer.progressbar(length=total, label="running", show_pos=True) as bar:
+                last = [0]
 
-            def progress(done, _total, label):
-                bar.label = f"{label:38.38s}"
-                bar.update(done - last[0])
-                last[0] = done
+                def progress(done, _total, label):
+                    bar.label = f"{label:38.38s}"
+                    bar.update(done - last[0])
+                    last[0] = done
 
-            sr = run_study(st, progress=progress)
-        page = write_study_report(sr, out)
+                sr = run_study(st, progress=progress)
+            note = ""
+            if sr.interrupted:
+                note = (f"Interrupted (Ctrl-C): {len(sr.runs)} of {total} runs finished; "
+                        "the tables and figures show those only.")
+            page = write_study_report(sr, out, note=note)
+        except KeyboardInterrupt:  # before any run finished, or while writing (atomic files)
+            what = ("before any run finished; nothing written" if sr is None else
+                    "while writing the report; the files written are whole, the rest missing")
+            typer.echo(f"\ninterrupted {what} ({out})", err=True)
+            raise typer.Exit(130) from None
         wall = time.perf_counter() - t0
         cols = ["case", "steering", "peak_lateral_deviation", "final_lateral_deviation",
                 "peak_yaw_rate_error", "peak_sideslip", "peak_afs_angle",
@@ -69,3 +80,7 @@ def register(app: typer.Typer) -> None:
                        f"peak yaw-rate err {row['peak_yaw_rate_error_reduction']:+6.1f}  "
                        f"peak sideslip {row['peak_sideslip_reduction']:+6.1f}")
         typer.echo(f"\nwrote {out / 'summary.csv'} and {page} ({wall:.1f} s)")
+        if sr.interrupted:
+            typer.echo(f"interrupted: kept the {len(sr.runs)} of {total} runs that finished "
+                       f"(in {out}); exit status 130", err=True)
+            raise typer.Exit(130)

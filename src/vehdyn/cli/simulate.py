@@ -57,6 +57,10 @@ def register(app: typer.Typer) -> None:
         except SimulationError as exc:
             failed = exc
             res = exc.result
+        except KeyboardInterrupt:
+            typer.echo(f"\ninterrupted: {scn.name} did not finish; nothing written to {out}",
+                       err=True)
+            raise typer.Exit(130) from None
         out.mkdir(parents=True, exist_ok=True)
         if res is not None and len(res) > 0:
             res.to_csv(out / "result.csv")

@@ -8,6 +8,8 @@ matplotlib.use("Agg", force=False)
 
 import matplotlib.pyplot as plt  # noqa: E402
 
+from ..io import save_figure  # noqa: E402
+
 __all__ = ["plt", "new_figure", "save"]
 
 
@@ -28,6 +30,6 @@ def save(fig, path, dpi: int = 110):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
-    fig.savefig(path, dpi=dpi)
+    save_figure(fig, path, dpi=dpi)  # atomic (vehdyn.io)
     plt.close(fig)
     return path

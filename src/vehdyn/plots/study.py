@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..conventions import GRAVITY
+from ..io import safe_name, save_figure
 from ._style import new_figure, plt
 
 __all__ = ["plot_case_trajectory", "plot_case_histories", "plot_improvement", "save_case_plots",
@@ -23,7 +24,7 @@ def save_fixed_layout(fig, path, margins, dpi=90):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.subplots_adjust(**margins)
-    fig.savefig(path, dpi=dpi)
+    save_figure(fig, path, dpi=dpi)  # atomic (vehdyn.io)
     plt.close(fig)
     return path
 
@@ -146,7 +147,7 @@ def save_case_plots(runs, out_dir, dpi=90):
     """Save the trajectory and histories of one case; returns the two file paths."""
     from pathlib import Path
 
-    name = runs[0].case.name
+    name = safe_name(str(runs[0].case.name), "case.name")  # a file name inside out_dir
     out = Path(out_dir)
     p1 = save_fixed_layout(plot_case_trajectory(runs), out / f"{name}-trajectory.png",
                            _TRAJ_MARGINS, dpi=dpi)

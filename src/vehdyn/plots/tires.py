@@ -13,6 +13,7 @@ import csv
 
 import numpy as np
 
+from ..io import atomic_open
 from ..tires.base import pure_slip_curves
 from ._style import new_figure, save
 
@@ -167,7 +168,7 @@ def write_tire_curves(model, loads, out_dir, *, alpha=DEFAULT_ALPHA, kappa=DEFAU
     ]
     d = pure_slip_curves(model, loads, alpha, kappa)
     path = out / "tire_curves.csv"
-    with path.open("w", newline="") as fh:
+    with atomic_open(path, "w", newline="") as fh:
         fh.write(f"# vehdyn tire curves: {getattr(model, 'name', '')}; ISO-W axes; SI units\n")
         w = csv.writer(fh)
         w.writerow(["load_N", "sweep", "alpha_deg", "kappa", "fx_N", "fy_N", "mz_Nm"])
@@ -182,7 +183,7 @@ def write_tire_curves(model, loads, out_dir, *, alpha=DEFAULT_ALPHA, kappa=DEFAU
     files.append(path)
     rows = curve_summary(model, loads, alpha, kappa)
     spath = out / "tire_summary.csv"
-    with spath.open("w", newline="") as fh:
+    with atomic_open(spath, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)

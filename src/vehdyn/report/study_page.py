@@ -21,6 +21,7 @@ from .._validate import output_folder
 from ..control.adhesion import ADHESION_DESCRIPTIONS
 from ..control.kernels import MEASUREMENTS
 from ..errors import ParameterError
+from ..io import atomic_path, folder_lock, write_text
 from ..study.metrics import METRIC_DESCRIPTIONS
 
 __all__ = ["write_study_report", "render_study_html", "render_results_markdown",
@@ -283,18 +284,24 @@ def write_study_report(sr, out_dir, dpi: int = 80, note: str = "") -> Path:
 
     Returns the path of ``index.html``.
     """
-    from ..plots.study import plot_improvement, save_case_plots, save_fixed_layout
-
     _check_result(sr)
     if isinstance(dpi, bool) or not isinstance(dpi, int) or not 20 <= dpi <= 600:
         raise ParameterError("dpi", dpi, "an integer in [20, 600]")
     out = output_folder(out_dir)
-    sr.summary.to_csv(out / "summary.csv", index=False)
-    sr.improvement.to_csv(out / "improvement.csv", index=False)
-    (out / "summary_units.json").write_text(json.dumps(
+    with folder_lock(out):  # vehdyn.io: one run's files at a time, each written atomically
+        return _write_report(sr, out, dpi, note)
+
+
+def _write_report(sr, out: Path, dpi: int, note: str) -> Path:
+    from ..plots.study import plot_improvement, save_case_plots, save_fixed_layout
+
+    for name, table in (("summary.csv", sr.summary), ("improvement.csv", sr.improvement)):
+        with atomic_path(out / name) as tmp:
+            table.to_csv(tmp, index=False)
+    write_text(out / "summary_units.json", json.dumps(
         {"units": sr.units, "descriptions": METRIC_DESCRIPTIONS}, indent=1))
-    (out / "study.json").write_text(json.dumps(sr.study.describe(), indent=1, default=str))
-    (out / "results.md").write_text(render_results_markdown(sr))
+    write_text(out / "study.json", json.dumps(sr.study.describe(), indent=1, default=str))
+    write_text(out / "results.md", render_results_markdown(sr))
     figures = {}
     for case in sr.study.cases:
         runs = sr.runs_of(case.name)
@@ -306,5 +313,5 @@ def write_study_report(sr, out_dir, dpi: int = 80, note: str = "") -> Path:
                               {"left": 0.08, "right": 0.99, "bottom": 0.3, "top": 0.95}, dpi=dpi)
         figures["_overview"] = [p.name]
     page = out / "index.html"
-    page.write_text(render_study_html(sr, figures, {"note": note}))
+    write_text(page, render_study_html(sr, figures, {"note": note}))
     return page

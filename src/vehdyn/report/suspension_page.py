@@ -16,6 +16,7 @@ from pathlib import Path
 
 from .._validate import output_folder
 from ..errors import ParameterError
+from ..io import write_text
 from .study_page import _CSS, _SCRIPT
 
 __all__ = ["render_suspension_html", "write_suspension_page"]
@@ -136,8 +137,8 @@ def write_suspension_page(out_dir, *, quarter_car=None, road="C", speed=20.0, dp
     page = render_suspension_html(rows, cmp_rows, [p.name for p in figs], notes=notes,
                                   context=f"Road for the comparison: ISO 8608 class {road}.")
     index = out / "index.html"
-    index.write_text(page)
+    write_text(index, page)
     data = {"example_7_3": rows, "comparison": cmp_rows, "notes": notes,
             "figures": [str(p) for p in figs], "page": str(index)}
-    (out / "suspension_active.json").write_text(json.dumps(data, indent=1))
+    write_text(out / "suspension_active.json", json.dumps(data, indent=1))
     return {**data, "index": Path(index)}

@@ -12,6 +12,7 @@ import pandas as pd
 
 from .. import __version__
 from ..errors import ParameterError
+from ..io import atomic_path, write_text
 
 __all__ = ["SimResult"]
 
@@ -122,24 +123,26 @@ class SimResult:
         return json.dumps({"units": self.units, "meta": self.meta}, default=default, indent=1)
 
     def to_csv(self, path: str | Path) -> Path:
-        """Write ``time`` and every column to CSV; units and metadata to ``<path>.meta.json``."""
+        """Write ``time`` and every column to CSV; units and metadata to ``<path>.meta.json``.
+
+        Both files are written atomically (:mod:`vehdyn.io`), the side file first."""
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        self.frame.to_csv(path, index=True, float_format="%.9g")
-        path.with_suffix(path.suffix + ".meta.json").write_text(self._json_meta())
+        write_text(path.with_suffix(path.suffix + ".meta.json"), self._json_meta())
+        with atomic_path(path) as tmp:
+            self.frame.to_csv(tmp, index=True, float_format="%.9g")
         return path
 
     def to_parquet(self, path: str | Path) -> Path:
-        """Write to Parquet (pyarrow) with units and metadata in the schema metadata."""
+        """Write to Parquet (pyarrow) with units and metadata in the schema metadata (atomic)."""
         import pyarrow as pa
         import pyarrow.parquet as pq
 
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
         table = pa.Table.from_pandas(self.frame.reset_index(), preserve_index=False)
         md = dict(table.schema.metadata or {})
         md[b"vehdyn"] = self._json_meta().encode()
-        pq.write_table(table.replace_schema_metadata(md), path)
+        with atomic_path(path) as tmp:  # vehdyn.io: never a truncated file under the name
+            pq.write_table(table.replace_schema_metadata(md), tmp)
         return path
 
     @classmethod

@@ -42,6 +42,7 @@ from ..control import (
     SteeringSystem,
 )
 from ..errors import ParameterError, check_finite
+from ..io import safe_name
 from ..maneuvers.paths import ConeTrack, Path, iso3888_1, iso3888_2, straight
 from ..units import to_si
 
@@ -178,6 +179,10 @@ class Case:
     steering_wheel: float = 0.0
 
     def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or safe_name(self.name, "Case.name") != self.name:
+            # the name becomes file names in the output folder: no path (../x), no hidden file
+            raise ParameterError("Case.name", self.name, "letters, digits and - _ . + only, "
+                                 "not starting with a dot (it names the case's figure files)")
         for f, lo, hi, unit in (("speed", 1.0, 70.0, "m/s"), ("duration", 0.1, 120.0, "s")):
             v = check_finite(f"Case.{f}", getattr(self, f))
             if not lo <= v <= hi:

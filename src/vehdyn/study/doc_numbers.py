@@ -22,6 +22,7 @@ from pathlib import Path as FsPath
 import numpy as np
 
 from ..errors import ParameterError
+from ..io import write_text
 
 __all__ = ["markdown_table", "study_blocks", "driver_sensitivity", "update_doc", "main"]
 
@@ -162,7 +163,7 @@ def update_doc(path, blocks: dict) -> list:
         text, n = pat.subn(lambda m, t=table: f"{m.group(1)}\n{t}\n{m.group(2)}", text)
         if n:
             done.append(name)
-    p.write_text(text)
+    write_text(p, text)  # atomic (vehdyn.io)
     return done
 
 

@@ -50,6 +50,7 @@ class StudyResult:
     summary: object
     improvement: object
     wall_time: float
+    interrupted: bool = False  # Ctrl-C stopped the study: ``runs`` holds the finished ones
 
     def runs_of(self, case_name: str) -> list:
         return [r for r in self.runs if r.case.name == case_name]
@@ -148,6 +149,10 @@ def run_study(study, simulator=None, progress=None) -> StudyResult:
 
     A run that the model stops with :class:`vehdyn.SimulationError` (a spin-out, a rollover)
     is kept with its partial result; its ``status`` says why and when (``ok`` otherwise).
+
+    A :class:`KeyboardInterrupt` (Ctrl-C) stops the study after the run under way: the
+    result holds the runs that finished and ``interrupted`` is True; with no finished run the
+    interrupt propagates.
     """
     import pandas as pd
 
@@ -164,27 +169,37 @@ def run_study(study, simulator=None, progress=None) -> StudyResult:
     t0 = _time.perf_counter()
     runs = []
     total = len(study.cases) * len(study.steering)
-    for case in study.cases:
-        for steering in study.steering:
-            system = study.system(case, steering)
-            t1 = _time.perf_counter()
-            status = "ok"
-            try:
-                res = simulator(study, case, system)
-            except SimulationError as exc:
-                # the model left its validity (spin-out, rollover...): keep the partial run
-                if exc.result is None or len(exc.result) < 2:
-                    raise
-                res = exc.result
-                status = f"{exc.reason} at {exc.time:.2f} s"
-            run = evaluate_run(study, case, system, res, _time.perf_counter() - t1)
-            run.metrics["status"] = status
-            runs.append(run)
-            if progress is not None:
-                progress(len(runs), total, f"{case.name} / {steering}")
+    interrupted = False
+    try:
+        for case in study.cases:
+            for steering in study.steering:
+                runs.append(_run_one(study, case, steering, simulator))
+                if progress is not None:
+                    progress(len(runs), total, f"{case.name} / {steering}")
+    except KeyboardInterrupt:
+        if not runs:
+            raise
+        interrupted = True  # keep what finished (the run under way is dropped whole)
     rows = [{"case": r.case.name, "steering": r.steering, "adhesion_input": r.adhesion_input,
              **r.metrics} for r in runs]
     summary = pd.DataFrame(rows)
     return StudyResult(study=study, runs=runs, summary=summary,
                        improvement=improvement_table(summary),
-                       wall_time=_time.perf_counter() - t0)
+                       wall_time=_time.perf_counter() - t0, interrupted=interrupted)
+
+
+def _run_one(study, case, steering, simulator) -> RunOutcome:
+    system = study.system(case, steering)
+    t1 = _time.perf_counter()
+    status = "ok"
+    try:
+        res = simulator(study, case, system)
+    except SimulationError as exc:
+        # the model left its validity (spin-out, rollover...): keep the partial run
+        if exc.result is None or len(exc.result) < 2:
+            raise
+        res = exc.result
+        status = f"{exc.reason} at {exc.time:.2f} s"
+    run = evaluate_run(study, case, system, res, _time.perf_counter() - t1)
+    run.metrics["status"] = status
+    return run
