@@ -47,6 +47,19 @@ BICYCLE_UNITS = {
 }
 
 
+#: Accepted ranges of the bicycle model's parameters (far beyond any road vehicle: a 1 kg
+#: toy to a 1000 t road train; outside them the closed forms overflow or cancel to 0).
+BICYCLE_RANGES = {"mass": (1.0, 1e6, "kg"), "yaw_inertia": (0.1, 1e9, "kg m^2"),
+                  "a": (1e-3, 100.0, "m"), "b": (1e-3, 100.0, "m"),
+                  "cf": (1.0, 1e8, "N/rad"), "cr": (1.0, 1e8, "N/rad")}
+
+#: Speeds [m/s] the linear models accept: they divide by U (below 1 mm/s the eigenvalues
+#: exceed 1e8 1/s and U^2 underflows near 1e-154 m/s); above 1 km/s nothing is a road vehicle.
+SPEED_RANGE = (1e-3, 1e3)
+_SPEED_ALLOWED = (f"must be a finite speed in [{SPEED_RANGE[0]:g}, {SPEED_RANGE[1]:g}] m/s "
+                  "(the model divides by U)")
+
+
 def _speed_array(U, field="speed"):
     if isinstance(U, str):
         U = _scalar_speed(U, field)
@@ -54,8 +67,9 @@ def _speed_array(U, field="speed"):
         arr = np.asarray(U, dtype=float)
     except (TypeError, ValueError):
         raise ParameterError(field, U, "must be a speed [m/s] or an array of speeds") from None
-    if not np.all(np.isfinite(arr)) or np.any(arr <= 0.0):
-        raise ParameterError(field, U, "must be finite and > 0 [m/s] (the model divides by U)")
+    if not np.all(np.isfinite(arr)) or np.any(arr < SPEED_RANGE[0]) or np.any(
+            arr > SPEED_RANGE[1]):
+        raise ParameterError(field, U, _SPEED_ALLOWED)
     return arr
 
 
@@ -76,7 +90,10 @@ def _scalar_speed(U, field="speed"):
         from ..units import to_si
 
         U = to_si(U, "m/s", field=field)
-    return check_positive(field, U)
+    v = check_positive(field, U)
+    if not SPEED_RANGE[0] <= v <= SPEED_RANGE[1]:
+        raise ParameterError(field, U, _SPEED_ALLOWED)
+    return v
 
 
 def axle_cornering_stiffness(axle, fz_tire: float) -> float:
@@ -113,6 +130,9 @@ class Bicycle:
     name : str
         A label for plots and results.
 
+    Each parameter must lie in :data:`BICYCLE_RANGES` and every speed in
+    :data:`SPEED_RANGE` (else :class:`vehdyn.ParameterError`).
+
     Notes
     -----
     ME 513, Bicycle Model: ``m (v' + U r) = Fyf + Fyr``, ``J r' = a Fyf - b Fyr`` with
@@ -143,6 +163,9 @@ class Bicycle:
                 raise ParameterError(f"Bicycle.{f}", v, allowed) from None
             if not np.isfinite(fv) or fv <= 0.0:
                 raise ParameterError(f"Bicycle.{f}", v, allowed)
+            lo, hi, unit = BICYCLE_RANGES[f]
+            if not lo <= fv <= hi:  # beyond these the closed forms lose every digit
+                raise ParameterError(f"Bicycle.{f}", v, f"must lie in [{lo:g}, {hi:g}] {unit}")
             object.__setattr__(self, f, fv)
         if self.speed is not None:
             object.__setattr__(self, "speed", _scalar_speed(self.speed, "Bicycle.speed"))

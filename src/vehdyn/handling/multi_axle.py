@@ -287,7 +287,7 @@ def load_multi_axle(name_or_path) -> MultiAxle:
     src = str(p)
     try:
         data = tomllib.loads(p.read_text())
-    except tomllib.TOMLDecodeError as exc:
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise ParameterError("toml", str(exc), "must be valid TOML", source=src) from None
 
     def q(d, key, unit, where):

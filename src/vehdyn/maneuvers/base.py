@@ -50,7 +50,12 @@ def evaluate(u, t, field: str | None = None, unit: str | None = None) -> np.ndar
     """
     check = field is not None
     field = "input" if field is None else field
-    t = np.asarray(t, dtype=float)
+    try:
+        t = np.asarray(t, dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterError("t", t, "must be a time or an array of times [s]") from None
+    if not np.all(np.isfinite(t)):
+        raise ParameterError("t", t, "must be finite times [s] (no NaN or inf)")
     if isinstance(u, str):
         from ..units import to_si
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
-from ..errors import ParameterError
+from ..errors import ParameterError, check_finite
 from ..units import to_si
 
 __all__ = [
@@ -162,14 +162,23 @@ def uniform_friction(mu: float = 1.0) -> FrictionMap:
 
 def friction_step(x_step: float, mu_before: float, mu_after: float, ramp: float = 0.0):
     """A change of adhesion along the road at ``X = x_step`` [m] (over ``ramp`` metres)."""
-    patch = FrictionPatch(mu=float(mu_after), x0=float(x_step), x1=_INF, ramp=float(ramp))
-    return FrictionMap(base=float(mu_before), patches=(patch,), name="mu step")
+    mu_after, x_step, ramp, mu_before = (
+        check_finite(f"friction_step.{k}", v) for k, v in
+        (("mu_after", mu_after), ("x_step", x_step), ("ramp", ramp), ("mu_before", mu_before)))
+    patch = FrictionPatch(mu=mu_after, x0=x_step, x1=_INF, ramp=ramp)
+    return FrictionMap(base=mu_before, patches=(patch,), name="mu step")
 
 
 def split_friction(
     mu_left: float, mu_right: float, y_split: float = 0.0, x0: float = -_INF, x1: float = _INF
 ) -> FrictionMap:
     """Split-mu road: ``mu_left`` for Y >= y_split, ``mu_right`` below, over X in [x0, x1]."""
+    mu_left, mu_right, y_split = (
+        check_finite(f"split_friction.{k}", v) for k, v in
+        (("mu_left", mu_left), ("mu_right", mu_right), ("y_split", y_split)))
+    for k, v in (("x0", x0), ("x1", x1)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or v != v:
+            raise ParameterError(f"split_friction.{k}", v, "must be a number (inf allowed)")
     if x0 == -_INF and x1 == _INF:
         base = float(mu_right)
         patches = (FrictionPatch(mu=float(mu_left), y0=float(y_split)),)

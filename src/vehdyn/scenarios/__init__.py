@@ -119,6 +119,16 @@ class SumInput:
         return {"type": "sum", "parts": [p.describe() for p in self.parts]}
 
 
+def _section(data: dict, key: str, source) -> dict:
+    """The table ``data[key]`` as a dict (empty when absent); ParameterError when not a table."""
+    raw = data.get(key)
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise ParameterError(key, raw, "must be a table", source=source)
+    return dict(raw)
+
+
 def _si(raw, unit, key, source):
     try:
         return to_si(raw, unit if unit else None, field=key)
@@ -143,6 +153,10 @@ def input_from_dict(data: dict, unit: str, where: str, source: str | None = None
         raise ParameterError(f"{where}.type", kind, f"must be one of {_INPUT_TYPES}",
                              source=source)
     if kind == "table":
+        for key in ("times", "values"):
+            if not isinstance(d.get(key, []), list):
+                raise ParameterError(f"{where}.{key}", d[key], "must be an array",
+                                     source=source)
         times = [_si(x, "s", f"{where}.times", source) for x in d.pop("times", [])]
         values = [_si(x, unit, f"{where}.values", source) for x in d.pop("values", [])]
         out = TableInput(times, values)
@@ -195,6 +209,8 @@ _ROAD_LENGTHS = ("x0", "height", "length", "depth", "ramp", "amplitude", "wavele
 def _road_one(data: dict, where: str, source):
     from .. import road as rd
 
+    if not isinstance(data, dict):
+        raise ParameterError(where, data, "must be a table", source=source)
     d = dict(data)
     kind = d.pop("type", "flat")
     if kind not in _ROAD_TYPES:
@@ -285,6 +301,9 @@ def _vehicle(data, base_dir: Path | None, source):
         data = {}
     if isinstance(data, str):
         data = {"preset": data}
+    if not isinstance(data, dict):
+        raise ParameterError("vehicle", data, "must be a table or a preset name",
+                             source=source)
     d = dict(data)
     preset = d.pop("preset", None)
     path = d.pop("path", None)
@@ -296,6 +315,9 @@ def _vehicle(data, base_dir: Path | None, source):
                              "tire_model, overrides)", source=source)
     if preset is not None and path is not None:
         raise ParameterError("vehicle", data, "give either preset or path", source=source)
+    for key, value in (("preset", preset), ("path", path), ("tire_model", tire_model)):
+        if value is not None and not isinstance(value, str):
+            raise ParameterError(f"vehicle.{key}", value, "must be a string", source=source)
     if path is not None:
         p = Path(path)
         if not p.is_absolute() and base_dir is not None:
@@ -357,7 +379,7 @@ def scenario_from_dict(data: dict, source: str | None = None,
             raise ParameterError(key, data[key], f"is not a known key; allowed: "
                                  f"{', '.join(sorted(_TOP_KEYS))}", source=source)
     car, tire_model = _vehicle(data.get("vehicle"), base_dir, source)
-    init = dict(data.get("initial", {}))
+    init = _section(data, "initial", source)
     speed = _si(init.pop("speed", 0.0), "m/s", "initial.speed", source)
     y0 = _si(init.pop("y", 0.0), "m", "initial.y", source)
     heading = _si(init.pop("heading", 0.0), "rad", "initial.heading", source)
@@ -368,13 +390,13 @@ def scenario_from_dict(data: dict, source: str | None = None,
     sc = data.get("speed_control")
     target = None
     if sc is not None:
-        sc = dict(sc)
+        sc = _section(data, "speed_control", source)
         target = _si(sc.pop("target", speed), "m/s", "speed_control.target", source)
         if sc:
             key = next(iter(sc))
             raise ParameterError(f"speed_control.{key}", sc[key], "is not a known key (target)",
                                  source=source)
-    env = dict(data.get("environment", {}))
+    env = _section(data, "environment", source)
     grade = _si(env.pop("grade", 0.0), "rad", "environment.grade", source)
     bank = _si(env.pop("bank", 0.0), "rad", "environment.bank", source)
     if env:
@@ -438,6 +460,6 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     try:
         with open(p, "rb") as fh:
             data = tomllib.load(fh)
-    except tomllib.TOMLDecodeError as exc:
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise ParameterError("toml", str(p), f"is not valid TOML ({exc})", source=str(p)) from None
     return scenario_from_dict(data, source=str(p), base_dir=p.parent)

@@ -360,7 +360,7 @@ def _load_study(path: FsPath, src: str) -> Study:
 
     try:
         data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise ParameterError("toml", str(exc), "valid TOML", source=src) from None
     top = _Table(data, "", src)
     st = _Table(top.raw("study"), "study", src)
