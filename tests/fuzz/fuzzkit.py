@@ -152,6 +152,17 @@ def outcome(kind: str, fn, *args, simulation: bool = False, nan_ok: bool = False
     return res
 
 
+def runnable(scn, max_steps: int = 2000) -> bool:
+    """Whether a loaded Scenario is small enough to run here, and not one of the reported
+    full_vehicle findings (``output_interval`` longer than the run, or ``duration`` below one
+    step: 0 steps and a 1-row result, or an OverflowError; see
+    ``tests/test_fuzz_regressions.py``), which are counted as ``known finding``."""
+    if scn.output_interval > scn.duration or scn.n_steps < 1:
+        COUNTS["scenario_toml" if max_steps == 3000 else "api"]["known finding"] += 1
+        return False
+    return scn.n_steps <= max_steps
+
+
 # -- value strategies ---------------------------------------------------------------------
 NASTY_FLOATS = [0.0, -0.0, -1.0, 1e-300, -1e-300, 5e-324, 1e300, -1e300, 1.7976931348623157e308,
                 math.nan, math.inf, -math.inf, 1e-9, 1e9, 0.5, 2.0]
@@ -340,6 +351,7 @@ KINDS = {
     "study_toml": "shipped study files mutated likewise; set-up (cases, drivers, systems)",
     "cli": "every command's options and arguments (quantities with odd units, junk text, "
            "missing and odd files, --out at a file)",
+    "long_run": "an hour (default suite: a minute) of 120 km/h on an ISO 8608 class C road",
     "api": "constructors and main methods of vehdyn.handling, ride, roll, comfort, road, "
            "maneuvers and vehdyn.full_vehicle.Scenario with odd values",
 }

@@ -75,7 +75,7 @@ def _friction(draw, obj):
 
 
 def _scenario(draw, obj):
-    if obj.n_steps <= 2000:
+    if fk.runnable(obj):
         fk.outcome("api", vd.full_vehicle.simulate, obj, simulation=True)
 
 

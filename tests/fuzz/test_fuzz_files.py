@@ -82,7 +82,7 @@ def test_fuzz_vehicle_toml_text(tmp_path_factory, name, cut, garble):
 
 def _run_if_small(scn):
     """A short run of a loaded scenario when it is small (the runs are compiled loops)."""
-    if scn.n_steps <= 3000 and scn.n_steps // scn.output_every <= 3000:
+    if fk.runnable(scn, 3000):
         res = fk.outcome("scenario_toml", vd.full_vehicle.simulate, scn, simulation=True)
         if res is not None:
             assert len(res) >= 1

@@ -89,6 +89,7 @@ _OPTIONS = {"road_class": "--road", "speed": "--speed", "tracks": "--tracks"}
 def _plots(car, res, out: Path) -> list[Path]:
     import numpy as np
 
+    from .._validate import output_folder
     from ..plots._style import save
     from ..plots.ride import (
         plot_bump_response,
@@ -100,7 +101,7 @@ def _plots(car, res, out: Path) -> list[Path]:
     from ..ride import QuarterCar
     from ..road import CosineBump, iso8608_psd
 
-    out = Path(out)
+    out = output_folder(out, "--out")  # a clean error for a file, not an OSError
     paths = []
     q = QuarterCar.from_vehicle(car, "front", tire_damping=False)
     paths.append(save(plot_frf(q, np.geomspace(0.1, 100, 800)), out / "ride_frf_front.png"))

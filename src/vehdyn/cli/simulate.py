@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import typer
 
@@ -39,6 +38,7 @@ def register(app: typer.Typer) -> None:
         list_only: bool = typer.Option(False, "--list", help="list shipped scenarios and exit"),
     ) -> None:
         """Run a 14-dof full-vehicle scenario; write result.csv, result.parquet and plots."""
+        from .._validate import output_folder
         from ..errors import SimulationError
         from ..full_vehicle import simulate as run
         from ..scenarios import list_scenarios, load_scenario
@@ -47,7 +47,7 @@ def register(app: typer.Typer) -> None:
             for name in list_scenarios():
                 typer.echo(f"{name:22s} {load_scenario(name).description}")
             return
-        out = Path(out)
+        out = output_folder(out, "--out")  # a clean error for a file, not an OSError
         scn = load_scenario(scenario)
         if integrator:
             scn = scn.replace(integrator=integrator)
@@ -61,7 +61,6 @@ def register(app: typer.Typer) -> None:
             typer.echo(f"\ninterrupted: {scn.name} did not finish; nothing written to {out}",
                        err=True)
             raise typer.Exit(130) from None
-        out.mkdir(parents=True, exist_ok=True)
         if res is not None and len(res) > 0:
             res.to_csv(out / "result.csv")
             res.to_parquet(out / "result.parquet")

@@ -107,6 +107,11 @@ WEIGHTINGS = {
 THIRD_OCTAVE_BAND_FACTOR = 2 ** (1 / 6) - 2 ** (-1 / 6)
 
 
+#: Highest frequency [Hz] (and sampling rate) the weightings accept: ISO 2631-1 covers 0.1 to
+#: 400 Hz; far above, the weighting polynomials overflow (|s|^n) and the filters degenerate.
+MAX_FREQUENCY = 1e6
+
+
 def _frequencies(f, field: str = "f", *, positive: bool = False) -> np.ndarray:
     """``f`` as a float array of finite frequencies >= 0 (> 0 with ``positive``) [Hz], or
     ParameterError showing the first bad value."""
@@ -114,10 +119,11 @@ def _frequencies(f, field: str = "f", *, positive: bool = False) -> np.ndarray:
         arr = np.asarray(f, dtype=float)
     except (TypeError, ValueError):
         raise ParameterError(field, f, "must be frequencies [Hz]") from None
-    bad = ~np.isfinite(arr) | ((arr <= 0) if positive else (arr < 0))
+    bad = ~np.isfinite(arr) | ((arr <= 0) if positive else (arr < 0)) | (arr > MAX_FREQUENCY)
     if np.any(bad):
         raise ParameterError(field, float(arr[bad].ravel()[0]),
-                             f"frequencies must be finite and {'> 0' if positive else '>= 0'} Hz")
+                             f"frequencies must be finite, {'> 0' if positive else '>= 0'} and "
+                             f"<= {MAX_FREQUENCY:g} Hz")
     return arr
 
 
@@ -144,6 +150,8 @@ def _psd_grid(f, psd):
 def _signal(a, fs, field: str = "a"):
     """A finite 1-D time history of >= 8 samples and its sampling rate fs > 0 [Hz]."""
     fs = check_positive("fs", fs)
+    if fs > MAX_FREQUENCY:
+        raise ParameterError("fs", fs, f"must be <= {MAX_FREQUENCY:g} Hz")
     try:
         x = np.asarray(a, dtype=float)
     except (TypeError, ValueError):

@@ -183,12 +183,31 @@ class LinearRideModel:
             raise ParameterError("stiffness matrix", "singular",
                                  "every coordinate must be held by a spring (rigid-body mode)")
         self.P = np.linalg.solve(self.K, self.Fk)
+        self._check_modes()
         self._outputs: dict[str, OutputSpec] = {}
         for i, (dof, unit) in enumerate(zip(self.dofs, self.dof_units, strict=True)):
             e = np.eye(n)[i]
             self._output(dof, unit, q=e)
             self._output(f"{dof}_velocity", f"{unit}/s", v=e)
             self._output(f"{dof}_acceleration", f"{unit}/s^2", a=e)
+
+    def _check_modes(self) -> None:
+        """ParameterError when the parameters span more decades than double precision holds
+        (the modal problem overflows or loses every digit: NaN frequencies, no convergence)."""
+        name = type(self).__name__
+        try:
+            with np.errstate(all="ignore"):
+                w2 = sla.eigh(self.K, self.M, eigvals_only=True)
+                s = np.linalg.eigvals(self._velocity_state()[0])
+                ok = bool(np.all(np.isfinite(w2)) and np.all(np.isfinite(s))
+                          and np.all(np.isfinite(self.P)) and np.all(np.isfinite(self.C)))
+        except (np.linalg.LinAlgError, ValueError):
+            ok = False
+        if not ok:
+            scale = [float(np.max(np.abs(x))) for x in (self.M, self.C, self.K)]
+            raise ParameterError(f"{name} parameters", f"|M|, |C|, |K| up to {scale}",
+                                 "must be of magnitudes whose modes double precision can "
+                                 "compute (masses, damping and stiffness of a vehicle)")
 
     def _output(self, name, unit, *, q=None, v=None, a=None, u=None, du=None):
         n, p = len(self.dofs), len(self.inputs)

@@ -93,7 +93,11 @@ def _speed(U) -> float:
         from ..units import to_si
 
         U = to_si(U, "m/s", field="speed")
-    return check_positive("speed", U)
+    v = check_positive("speed", U)
+    if not 1e-3 <= v <= 1e3:  # the model divides by U (as vehdyn.handling.SPEED_RANGE)
+        raise ParameterError("speed", U, "must be a finite speed in [0.001, 1000] m/s "
+                             "(the model divides by U)")
+    return v
 
 
 @dataclass(frozen=True)

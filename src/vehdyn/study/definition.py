@@ -303,7 +303,7 @@ def _study_path(name_or_path) -> FsPath:
                              + ", ".join(list_studies()))
     p = FsPath(name_or_path)
     if p.suffix == ".toml" or p.exists():
-        if not p.exists():
+        if not p.is_file():
             raise ParameterError("study", str(name_or_path), "an existing .toml file or one of "
                                  + ", ".join(list_studies()))
         return p

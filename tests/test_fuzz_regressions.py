@@ -1,0 +1,136 @@
+"""Regression tests of the bugs the fuzzing found (issue 15), each with the minimal input
+hypothesis reported; strict xfails for those in files other engineers own (reported)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import vehdyn as vd
+from vehdyn import ParameterError
+from vehdyn.cli import app
+from vehdyn.full_vehicle import Scenario
+
+CAR = vd.load_vehicle("me513-sedan")
+
+
+def _scenario_file(tmp_path, text):
+    p = tmp_path / "s.toml"
+    p.write_text(text) if isinstance(text, str) else p.write_bytes(text)
+    return p
+
+
+def test_scenario_vehicle_preset_that_is_not_a_string(tmp_path):
+    p = _scenario_file(tmp_path, 'duration = "1 s"\n[vehicle]\npreset = -1.0\n')
+    with pytest.raises(ParameterError, match=r"vehicle\.preset.*must be a string"):
+        vd.load_scenario(p)  # was: TypeError from pathlib
+
+
+@pytest.mark.parametrize("text", ["initial = 1.0\n", "environment = [1]\n",
+                                  "road = 3\n", 'speed_control = "x"\n'])
+def test_scenario_sections_that_are_not_tables(tmp_path, text):
+    with pytest.raises(ParameterError, match="must be a table"):
+        vd.load_scenario(_scenario_file(tmp_path, text))  # was: TypeError from dict()
+
+
+def test_scenario_table_input_times_not_an_array(tmp_path):
+    p = _scenario_file(tmp_path, '[[steering]]\ntype = "table"\ntimes = 1.0\nvalues = [0, 1]\n')
+    with pytest.raises(ParameterError, match=r"steering\.times.*array"):
+        vd.load_scenario(p)
+
+
+def test_scenario_and_study_files_that_are_not_utf8(tmp_path):
+    p = _scenario_file(tmp_path, b"\x80name = 1\n")
+    with pytest.raises(ParameterError, match="not valid TOML"):
+        vd.load_scenario(p)  # was: UnicodeDecodeError
+    with pytest.raises(ParameterError, match="toml"):
+        vd.study.load_study(p)
+
+
+@pytest.mark.xfail(strict=True, reason="vehdyn.params.loader.load_vehicle (sweep engineer's "
+                   "file, reported): a non-UTF-8 file gives UnicodeDecodeError; catch it with "
+                   "tomllib.TOMLDecodeError")
+def test_vehicle_file_that_is_not_utf8(tmp_path):
+    p = tmp_path / "car.toml"
+    p.write_bytes(b"\x80")
+    with pytest.raises(ParameterError):
+        vd.load_vehicle(p)
+
+
+def test_study_path_that_is_a_folder(tmp_path):
+    (tmp_path / "dir.toml").mkdir()
+    with pytest.raises(ParameterError, match="existing .toml file"):
+        vd.study.load_study(tmp_path / "dir.toml")  # was: IsADirectoryError
+
+
+@pytest.mark.parametrize("speed", [6e-176, 1e-300, 1e-4, 1e200])
+def test_bicycle_speed_outside_its_range(speed):
+    bike = vd.handling.Bicycle(mass=1400, yaw_inertia=1750, a=1.42, b=1.03, cf=75000, cr=1e5)
+    with pytest.raises(ParameterError, match=r"speed.*\[0\.001, 1000\] m/s"):
+        bike.eigenvalues(speed)  # was: NaN eigenvalues (U^2 underflows)
+    assert np.all(np.isfinite(bike.eigenvalues(1e-3)))
+
+
+def test_bicycle_stiffness_far_beyond_a_vehicle():
+    with pytest.raises(ParameterError, match=r"Bicycle\.cr.*\[1, 1e\+08\]"):
+        vd.handling.Bicycle(mass=1400, yaw_inertia=1750, a=1.42, b=1.03, cf=75000,
+                            cr=2.0306948701717553e158)  # was: NaN gains, a zero eigenvalue
+
+
+def test_handling3dof_speed_outside_its_range():
+    m = vd.handling.Handling3Dof.from_vehicle(CAR)
+    with pytest.raises(ParameterError, match="speed"):
+        m.eigenvalues(1e300)  # was: LinAlgError (infs or NaNs)
+
+
+def test_friction_step_with_none():
+    with pytest.raises(ParameterError, match=r"friction_step\.x_step"):
+        vd.road.friction_step(x_step=None, mu_before=1.0, mu_after=0.3)  # was: TypeError
+    with pytest.raises(ParameterError, match=r"split_friction\.mu_left"):
+        vd.road.split_friction(mu_left=None, mu_right=0.2)
+
+
+def test_evaluate_times_that_are_not_numbers():
+    with pytest.raises(ParameterError, match=r"^t = "):
+        vd.maneuvers.evaluate(vd.maneuvers.ramp_step(0.05), [1.0, "x"])  # was: ValueError
+    with pytest.raises(ParameterError, match="finite times"):
+        vd.maneuvers.evaluate(vd.maneuvers.step(0.05), float("nan"))
+
+
+def test_comfort_frequency_and_sampling_rate_ceilings():
+    with pytest.raises(ParameterError, match=r"f = 1e\+300.*<= 1e\+06 Hz"):
+        vd.comfort.weighting_magnitude(np.array([1.0, 1e300]))  # was: NaN
+    a = np.sin(np.linspace(0, 60, 2000))
+    with pytest.raises(ParameterError, match="fs"):
+        vd.comfort.assess_time_history(a, 1e300)  # was: ValueError (argmin of empty)
+    assert vd.comfort.weighting_magnitude(np.array([1e6]))[0] < 1e-6   # far above: ~0
+
+
+@pytest.mark.parametrize("kw", [dict(ksf=1e300), dict(mass=5e-324)])
+def test_ride_model_parameters_beyond_double_precision(kw):
+    base = dict(mass=1200.0, pitch_inertia=1800.0, a=1.2, b=1.4, ksf=40000.0, ksr=45000.0,
+                cf=2000.0, cr=2000.0)
+    with pytest.raises(ParameterError):
+        vd.ride.BouncePitch(**{**base, **kw})  # was: LinAlgError (SVD did not converge)
+
+
+@pytest.mark.parametrize("command", [["simulate", "step-steer-dry", "--no-plots"], ["ride"]])
+def test_cli_out_pointing_at_a_file(tmp_path, command):
+    f = tmp_path / "afile"
+    f.write_text("x")
+    res = CliRunner().invoke(app, [*command, "--out", str(f)])
+    assert isinstance(res.exception, ParameterError)  # was: FileExistsError
+    assert "--out" in str(res.exception)
+
+
+@pytest.mark.xfail(strict=True, reason="vehdyn.full_vehicle.Scenario (lead, reported): an "
+                   "output_interval longer than the run gives 0 steps and a 1-row result "
+                   "(1e300: OverflowError in simulate); require dt <= output_interval <= "
+                   "duration")
+@pytest.mark.parametrize("kw", [dict(duration=0.5, output_interval=1.0),
+                                dict(duration=0.5, output_interval=1e300),
+                                dict(duration=0.0004)])
+def test_scenario_output_interval_longer_than_the_run(kw):
+    with pytest.raises(ParameterError):
+        Scenario(**kw)
