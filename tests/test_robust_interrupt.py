@@ -32,9 +32,14 @@ main()
 
 
 def _interrupt_at(tmp_path, k):
+    """Run in an empty working folder beside the output folder: nothing may appear there."""
     code = textwrap.dedent(SELF_INTERRUPT)
-    return subprocess.run([sys.executable, "-c", code, str(tmp_path), str(k)],
+    cwd = tmp_path.parent / (tmp_path.name + "-cwd")
+    cwd.mkdir()
+    proc = subprocess.run([sys.executable, "-c", code, str(tmp_path), str(k)], cwd=cwd,
                           capture_output=True, text=True, timeout=600)
+    assert list(cwd.iterdir()) == []  # writing stays inside --out
+    return proc
 
 
 def test_ctrl_c_keeps_the_finished_runs_and_exits_130(tmp_path):

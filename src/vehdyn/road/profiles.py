@@ -122,6 +122,9 @@ class GriddedProfile(RoadProfile):
         return float(self.x[-1])
 
     def height(self, x, y=0.0):
+        """Height [m] at ``(x, y)``: linear in x on the grid (x outside the generated range is
+        an error); across the road linear between the two tracks and constant beyond them
+        (the profile has two tracks: a wheel outside them sees the nearer track)."""
         x, y = _xy(x, y)
         tol = 1e-9 * max(1.0, abs(self.x_end))
         if x.size and (x.min() < self.x0 - tol or x.max() > self.x_end + tol):
