@@ -237,7 +237,7 @@ def reduced_comfort_psd_boundary(f, exposure="1 h", direction: str = "vertical")
 
 
 def _weighting_params(name: str):
-    if name not in WEIGHTINGS:
+    if not isinstance(name, str) or name not in WEIGHTINGS:
         raise ParameterError("weighting", name, f"must be one of {tuple(WEIGHTINGS)}")
     return WEIGHTINGS[name]
 

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ParameterError, check_finite, check_positive
-from .bicycle import Bicycle, _scalar_speed, _speed_array
+from .bicycle import BICYCLE_RANGES, Bicycle, _scalar_speed, _speed_array
 
 __all__ = [
     "AxleGroup",
@@ -59,8 +59,16 @@ class AxleGroup:
         object.__setattr__(self, "x", check_finite(f"AxleGroup[{self.name}].x", self.x))
         object.__setattr__(self, "cornering_stiffness", check_positive(
             f"AxleGroup[{self.name}].cornering_stiffness", self.cornering_stiffness))
+        _in_range(f"AxleGroup[{self.name}].x", abs(self.x), 0.0, 100.0, "m (|x|)")
+        _in_range(f"AxleGroup[{self.name}].cornering_stiffness", self.cornering_stiffness,
+                  *BICYCLE_RANGES["cf"][:2], "N/rad")
         object.__setattr__(self, "steer_ratio", check_finite(
             f"AxleGroup[{self.name}].steer_ratio", self.steer_ratio))
+
+
+def _in_range(field, v, lo, hi, unit):
+    if not lo <= v <= hi:
+        raise ParameterError(field, v, f"must lie in [{lo:g}, {hi:g}] {unit}")
 
 
 @dataclass(frozen=True)
@@ -86,6 +94,9 @@ class MultiAxle:
         object.__setattr__(self, "mass", check_positive("MultiAxle.mass", self.mass))
         object.__setattr__(self, "yaw_inertia",
                            check_positive("MultiAxle.yaw_inertia", self.yaw_inertia))
+        for f in ("mass", "yaw_inertia"):  # the bicycle model's ranges (closed forms' digits)
+            lo, hi, unit = BICYCLE_RANGES[f]
+            _in_range(f"MultiAxle.{f}", getattr(self, f), lo, hi, unit)
         if isinstance(self.axles, (str, bytes)) or not hasattr(self.axles, "__iter__"):
             raise ParameterError("MultiAxle.axles", self.axles,
                                  "must be a sequence of >= 2 AxleGroup items")

@@ -157,7 +157,8 @@ class FrictionMap:
 
 def uniform_friction(mu: float = 1.0) -> FrictionMap:
     """The same adhesion factor everywhere (1 dry reference, ~0.5 wet, ~0.1-0.2 ice)."""
-    return FrictionMap(base=float(mu), name=f"uniform {mu:g}")
+    mu = check_finite("uniform_friction.mu", mu)
+    return FrictionMap(base=mu, name=f"uniform {mu:g}")
 
 
 def friction_step(x_step: float, mu_before: float, mu_after: float, ramp: float = 0.0):
