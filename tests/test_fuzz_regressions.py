@@ -134,3 +134,29 @@ def test_cli_out_pointing_at_a_file(tmp_path, command):
 def test_scenario_output_interval_longer_than_the_run(kw):
     with pytest.raises(ParameterError):
         Scenario(**kw)
+
+
+def test_multi_axle_mass_far_below_a_vehicle():
+    axles = (vd.handling.AxleGroup(1.2, 80000.0, 1.0), vd.handling.AxleGroup(-1.3, 80000.0))
+    with pytest.raises(ParameterError, match=r"MultiAxle\.mass.*\[1, 1e\+06\]"):
+        vd.handling.MultiAxle(1e-300, 1750.0, axles)  # was: NaN gains
+
+
+def test_ride_model_stiffness_that_overflows_the_matrices():
+    with pytest.raises(ParameterError, match="BounceRoll parameters"):
+        vd.ride.BounceRoll(mass=1200.0, roll_inertia=400.0, track=1.7976931348623157e308,
+                           kl=40000.0, kr=40000.0, cl=2000.0, cr=2000.0)  # was: LinAlgError
+
+
+def test_uniform_friction_none_and_weighting_name_not_a_string():
+    with pytest.raises(ParameterError, match=r"uniform_friction\.mu"):
+        vd.road.uniform_friction(None)  # was: TypeError
+    with pytest.raises(ParameterError, match="weighting"):
+        vd.comfort.weighting_magnitude(np.array([1.0]), name=[])  # was: unhashable list
+
+
+def test_sweep_list_needs_no_file():
+    res = CliRunner().invoke(app, ["sweep", "--list"])
+    assert res.exit_code == 0 and "crosswind-monte-carlo" in res.stdout  # was: exit 2
+    res = CliRunner().invoke(app, ["sweep"])
+    assert isinstance(res.exception, ParameterError) and "file" in str(res.exception)

@@ -138,9 +138,22 @@ def run(draw):
             _opt(draw, "--duration-factor", st.sampled_from(["0.05", "0", "2", "nan", "x"])))
 
 
+def sweep(draw):
+    """Bad inputs only (a valid sweep runs many 14-dof runs: tests/test_sweep_*)."""
+    f = draw(st.sampled_from(["nope", "bad.toml", "empty.toml", "dir.toml", "missing.toml",
+                              "step-steer-grid", "crosswind-monte-carlo"]))
+    bad = [draw(st.sampled_from([["--executor", "x"], ["--scheduler", "tcp://127.0.0.1:1"],
+                                 ["--n", "0"], ["--n", "3"], ["--workers", "0"],
+                                 ["--chunk-size", "-1"], ["--out", "afile"]]))]
+    if f in ("step-steer-grid", "crosswind-monte-carlo") and bad[0] == ["--n", "3"]:
+        bad = [["--n", "3"], ["--executor", "nope"]]
+    return ["sweep", f, *[x for b in bad for x in b]] + _flag(draw, "--list", 0.2)
+
+
 COMMANDS = [(handling, 1.0), (ride, 0.3), (performance, 0.3), (simulate, 0.3),
             (vehicle, 1.0), (presets, 0.3), (tire_curves, 0.1), (suspension_optimise, 0.1),
-            (suspension_active, 0.3), (suspension_geometry, 0.3), (run, 0.3)]
+            (suspension_active, 0.3), (suspension_geometry, 0.3), (run, 0.3),
+            (sweep, 0.3)]
 
 
 def _invoke(args):

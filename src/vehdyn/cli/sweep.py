@@ -12,7 +12,7 @@ import typer
 def register(app: typer.Typer) -> None:
     @app.command("sweep")
     def sweep(
-        file: str = typer.Argument(..., help="a sweep .toml file or the name of a shipped "
+        file: str = typer.Argument(None, help="a sweep .toml file or the name of a shipped "
                                    "sweep (crosswind-monte-carlo, step-steer-grid, ...)"),
         executor: str = typer.Option("local", "--executor", "-e", help="local or dask"),
         scheduler: str = typer.Option(None, "--scheduler",
@@ -45,6 +45,9 @@ def register(app: typer.Typer) -> None:
             for name in list_sweeps():
                 typer.echo(name)
             return
+        if file is None:  # optional only so that --list needs no file
+            raise ParameterError("file", None, "give a sweep .toml file or a shipped sweep "
+                                 f"name ({', '.join(list_sweeps())}), or --list")
         if executor not in ("local", "dask"):
             raise ParameterError("--executor", executor, "must be local or dask")
         if scheduler is not None and executor != "dask":
@@ -61,16 +64,21 @@ def register(app: typer.Typer) -> None:
                        f"({', '.join(f'{k} {v}' for k, v in design.dims.items())}) on "
                        f"{executor} (first runs in a process load the compiled kernels)")
         t0 = time.perf_counter()
-        with typer.progressbar(length=design.n_runs, label="running", show_pos=True,
-                               file=None if not as_json else open("/dev/null", "w")) as bar:
-            last = [0]
+        try:
+            with typer.progressbar(length=design.n_runs, label="running", show_pos=True,
+                                   file=None if not as_json else open("/dev/null", "w")) as bar:
+                last = [0]
 
-            def progress(done, _total):
-                bar.update(done - last[0])
-                last[0] = done
+                def progress(done, _total):
+                    bar.update(done - last[0])
+                    last[0] = done
 
-            ds = run_sweep(sw, executor, scheduler, workers=workers, chunk_size=chunk_size,
-                           progress=progress)
+                ds = run_sweep(sw, executor, scheduler, workers=workers,
+                               chunk_size=chunk_size, progress=progress)
+        except KeyboardInterrupt:  # the sweep engine keeps no partial dataset: nothing written
+            typer.echo(f"\ninterrupted: the sweep did not finish; nothing written to {folder}",
+                       err=True)
+            raise typer.Exit(130) from None
         wall = time.perf_counter() - t0
         if report:
             from ..report.sweep_page import write_sweep_report

@@ -24,6 +24,7 @@ import numpy as np
 
 from .._validate import output_folder
 from ..errors import ParameterError
+from ..io import atomic_path, save_figure, write_text
 from ..sweep import main_effects, save, sobol_indices, summary, to_table
 from ..sweep.sensitivity import factor_names
 from .study_page import _CSS, _SCRIPT
@@ -143,12 +144,15 @@ def write_sweep_report(ds, out_dir, *, csv: bool = False, dpi: int = 80,
     out = output_folder(out_dir)
     save(ds, out / "sweep.zarr")
     table = to_table(ds)
-    table.to_parquet(out / "runs.parquet", index=False)
+    with atomic_path(out / "runs.parquet") as tmp:  # vehdyn.io: never a truncated file
+        table.to_parquet(tmp, index=False)
     if csv:
-        table.to_csv(out / "runs.csv", index=False)
+        with atomic_path(out / "runs.csv") as tmp:
+            table.to_csv(tmp, index=False)
     summ = summary(ds)
-    summ.to_csv(out / "summary.csv", index=False)
-    (out / "summary.json").write_text(json.dumps(
+    with atomic_path(out / "summary.csv") as tmp:
+        summ.to_csv(tmp, index=False)
+    write_text(out / "summary.json", json.dumps(
         {"summary": summ.to_dict(orient="records"),
          "units": {m: ds[m].attrs.get("units", "") for m in _metrics(ds)},
          "attrs": {k: (v.item() if hasattr(v, "item") else v) for k, v in ds.attrs.items()}},
@@ -166,7 +170,7 @@ def write_sweep_report(ds, out_dir, *, csv: bool = False, dpi: int = 80,
             return
         p = out / f"{_slug(name)}.png"
         fig.tight_layout()
-        fig.savefig(p, dpi=dpi)
+        save_figure(fig, p, dpi=dpi)
         plt.close(fig)
         figures.append(p.name)
 
@@ -189,7 +193,8 @@ def write_sweep_report(ds, out_dir, *, csv: bool = False, dpi: int = 80,
                                   how="left")
             lead = ["metric"] + ([by] if by else []) + ["factor"]
             sens = sens[lead + [c for c in sens.columns if c not in lead]]
-            sens.to_csv(out / "sensitivity.csv", index=False)
+            with atomic_path(out / "sensitivity.csv") as tmp:
+                sens.to_csv(tmp, index=False)
     for m in metrics[:4]:
         keep(plot_distribution(ds, m, by=by), f"distribution_{m}")
     m0 = metrics[0]
@@ -203,5 +208,5 @@ def write_sweep_report(ds, out_dir, *, csv: bool = False, dpi: int = 80,
     for f in facs[:6]:
         keep(plot_response(ds, m0, f, by=by), f"response_{m0}_{f}")
     page = out / "index.html"
-    page.write_text(render_sweep_html(ds, summ, sens, figures))
+    write_text(page, render_sweep_html(ds, summ, sens, figures))
     return page

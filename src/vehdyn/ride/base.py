@@ -82,6 +82,10 @@ class LinearRideModel(FrequencyResponse, TimeResponse):
         self.input_y = np.zeros(p) if input_y is None else np.asarray(input_y, float)
         self.input_track = (np.zeros(p, int) if input_track is None
                             else np.asarray(input_track, int))
+        if not all(np.all(np.isfinite(x)) for x in (self.M, self.K, self.C, self.Fk, self.Fc)):
+            raise ParameterError(f"{type(self).__name__} parameters", "overflow",
+                                 "must give finite mass, stiffness and damping matrices "
+                                 "(a value near 1e308 overflows)")
         try:
             np.linalg.cholesky(self.M)
         except np.linalg.LinAlgError:
