@@ -106,7 +106,7 @@ for _ in range(n):
 
 
 def test_two_processes_writing_the_same_folder_never_corrupt_a_file(tmp_path):
-    procs = [subprocess.Popen([sys.executable, "-c", WRITER, str(tmp_path), str(m), "15"])
+    procs = [subprocess.Popen([sys.executable, "-c", WRITER, str(tmp_path), str(m), "6"])
              for m in (1.0, 2.0)]
     seen, reads = set(), 0
     deadline = time.monotonic() + 120

@@ -42,6 +42,11 @@ def _out():
     return st.sampled_from(["out", "a/b/c", "afile", "afile/sub", "", "out"])
 
 
+def _p_plots() -> float:
+    """How often a command writes its figures (slow): never in the suite's small budget."""
+    return 0.1 if fk.BUDGET["explicit"] else 0.0
+
+
 def _prepare(tmp):
     (tmp / "afile").write_text("not a folder\n")
     (tmp / "bad.toml").write_text("mass = [1, 2\n")
@@ -61,7 +66,7 @@ def _flag(draw, name, p=0.5):
 def handling(draw):
     return (["handling"] + _opt(draw, "--vehicle", _vehicle()) +
             _opt(draw, "--speed", _quantity("90 km/h")) + _flag(draw, "--json", 0.8) +
-            _opt(draw, "--out", _out(), 0.1))
+            _opt(draw, "--out", _out(), _p_plots()))
 
 
 def ride(draw):
@@ -70,7 +75,7 @@ def ride(draw):
             _opt(draw, "--speed", _quantity("80 km/h")) +
             _opt(draw, "--tracks", st.sampled_from(["same", "independent", "coherent",
                                                     "x", ""])) +
-            _flag(draw, "--json", 0.8) + _opt(draw, "--out", _out(), 0.1))
+            _flag(draw, "--json", 0.8) + _opt(draw, "--out", _out(), _p_plots()))
 
 
 def performance(draw):
@@ -78,7 +83,7 @@ def performance(draw):
             _opt(draw, "--cycle", st.sampled_from(["WLTC3b", "NEDC", "FTP75", "wltc", "x",
                                                    "cycle.csv", "missing.csv", "bad.toml"])) +
             _opt(draw, "--mu", _quantity("1.0")) + _flag(draw, "--forward", 0.05) +
-            _flag(draw, "--json", 0.8) + _opt(draw, "--out", _out(), 0.1))
+            _flag(draw, "--json", 0.8) + _opt(draw, "--out", _out(), _p_plots()))
 
 
 def simulate(draw):
@@ -122,7 +127,7 @@ def suspension_optimise(draw):
 def suspension_active(draw):
     return (["suspension", "active"] +
             _opt(draw, "--example", st.sampled_from(["7.3", "7.4", "", "x"]), 0.5) +
-            _flag(draw, "--json", 0.8) + _opt(draw, "--out", _out(), 0.1))
+            _flag(draw, "--json", 0.8) + _opt(draw, "--out", _out(), _p_plots()))
 
 
 def suspension_geometry(draw):
