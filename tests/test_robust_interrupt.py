@@ -84,3 +84,19 @@ def test_run_study_returns_the_finished_runs_on_keyboard_interrupt():
     assert sr.interrupted and len(sr.runs) == 1 and len(sr.summary) == 1
     with pytest.raises(KeyboardInterrupt):
         run_study(st, simulator=lambda *a: (_ for _ in ()).throw(KeyboardInterrupt()))
+
+
+def test_ctrl_c_during_a_sweep_exits_130_and_says_nothing_was_written(tmp_path, monkeypatch):
+    from typer.testing import CliRunner
+
+    import vehdyn.sweep as sweep
+    from vehdyn.cli import app
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(sweep, "run_sweep", interrupted)
+    res = CliRunner().invoke(app, ["sweep", "step-steer-grid", "--out", str(tmp_path / "o")])
+    assert res.exit_code == 130
+    assert "interrupted: the sweep did not finish; nothing written" in res.output
+    assert list((tmp_path / "o").iterdir()) == []
