@@ -160,3 +160,28 @@ def test_sweep_list_needs_no_file():
     assert res.exit_code == 0 and "crosswind-monte-carlo" in res.stdout  # was: exit 2
     res = CliRunner().invoke(app, ["sweep"])
     assert isinstance(res.exception, ParameterError) and "file" in str(res.exception)
+
+
+def test_names_that_are_not_strings(tmp_path):
+    text = vd.params.preset_path("armored-minibus").read_text()
+    p = tmp_path / "car.toml"
+    p.write_text(text.replace('name = "armored-minibus"', "name = nan", 1))
+    with pytest.raises(ParameterError, match=r"name.*must be a string"):
+        vd.load_vehicle(p)  # was: a Vehicle named NaN
+    with pytest.raises(ParameterError, match=r"AxleGroup\.name"):
+        vd.handling.AxleGroup(1.2, 80000.0, 1.0, name=float("nan"))
+
+
+def test_sinusoidal_road_wavelength_too_short_for_its_phase():
+    with pytest.raises(ParameterError, match="wavelength.*1 mm"):
+        vd.road.SinusoidalRoad(x0=0.0, amplitude=0.01, wavelength=5e-324)  # was: NaN heights
+
+
+@pytest.mark.parametrize("make", [
+    lambda: vd.maneuvers.swept_sine(0.05, f0=1.7976931348623157e308),
+    lambda: vd.maneuvers.sine_with_dwell(0.05, frequency=1.7976931348623157e308),
+    lambda: vd.maneuvers.tanh_ramp(0.05, rate=1e300, shift=1e300),
+    lambda: vd.maneuvers.step(1e300)])
+def test_maneuver_parameters_whose_phase_overflows(make):
+    with pytest.raises(ParameterError, match=r"must lie in"):
+        make()  # was: NaN inputs

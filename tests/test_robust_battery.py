@@ -164,3 +164,17 @@ def test_runs_are_bit_identical_across_repeats_and_thread_counts():
     single = simulate(scns[2])
     np.testing.assert_allclose(ref.data["yaw_rate"][2][: len(single)], single["yaw_rate"],
                                rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.xfail(strict=True, reason="full_vehicle/model.py _road_arrays (reported): the road "
+                   "is sampled to 1.3 x max(initial speed, target speed, 1 m/s) x duration; a "
+                   "car that goes faster (scripted drive torque) drives on a flat road beyond "
+                   "(here from 172 m on, of 600 m) without notice")
+def test_the_road_is_the_profile_wherever_the_car_drives():
+    road = vd.road.RandomProfile.iso8608("C", length=2000.0, seed=2,
+                                         track_width=CAR.front.track)
+    res = simulate(Scenario(vehicle=CAR, speed=5.0, drive_torque=1500.0, road=road,
+                            duration=20.0))
+    z, x = res["road_height_fl"], res["x"]
+    far = x > 250.0
+    assert far.any() and np.std(z[far]) > 0.5 * np.std(z[~far])

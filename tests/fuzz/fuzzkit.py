@@ -357,4 +357,56 @@ KINDS = {
 }
 
 #: (input, what happened, fix, regression test) of each bug the fuzzing found
-BUGS: list[tuple[str, str, str, str]] = []
+R = "tests/test_fuzz_regressions.py::"
+BUGS: list[tuple[str, str, str, str]] = [
+    ("scenario `[vehicle] preset = -1.0`", "TypeError (pathlib)", "scenarios: preset/path/"
+     "tire_model must be strings", R + "test_scenario_vehicle_preset_that_is_not_a_string"),
+    ("scenario `initial = 1.0` (any section not a table)", "TypeError (dict())",
+     "scenarios: `_section` checks every table", R + "test_scenario_sections_that_are_not_tables"),
+    ("scenario table input `times = 1.0`", "TypeError (iterating a float)",
+     "scenarios: times/values must be arrays",
+     R + "test_scenario_table_input_times_not_an_array"),
+    ("scenario/study/multi-axle file starting with byte 0x80", "UnicodeDecodeError",
+     "loaders catch it as invalid TOML", R + "test_scenario_and_study_files_that_are_not_utf8"),
+    ("vehicle file starting with byte 0x80", "UnicodeDecodeError",
+     "reported (params/loader.py, sweep engineer); strict xfail",
+     R + "test_vehicle_file_that_is_not_utf8"),
+    ("`vehdyn run dir.toml` (a folder)", "IsADirectoryError", "study: a path must be a file",
+     R + "test_study_path_that_is_a_folder"),
+    ("`Bicycle(...).eigenvalues(6e-176)`", "NaN eigenvalues (U^2 underflows)",
+     "handling: `SPEED_RANGE` 1 mm/s..1 km/s", R + "test_bicycle_speed_outside_its_range"),
+    ("`Bicycle(..., cr=2.03e158)`", "NaN and a zero eigenvalue", "handling: `BICYCLE_RANGES`",
+     R + "test_bicycle_stiffness_far_beyond_a_vehicle"),
+    ("`MultiAxle(1e-300, 1750, axles)`", "NaN gains", "handling: MultiAxle/AxleGroup ranges",
+     R + "test_multi_axle_mass_far_below_a_vehicle"),
+    ("`Handling3Dof.from_vehicle(car).eigenvalues(1e300)`", "LinAlgError",
+     "roll: speed range", R + "test_handling3dof_speed_outside_its_range"),
+    ("`friction_step(x_step=None, ...)`, `uniform_friction(None)`", "TypeError",
+     "road: numbers checked", R + "test_friction_step_with_none"),
+    ("`maneuvers.evaluate(ramp_step(0.05), [1.0, 'x'])`", "ValueError",
+     "maneuvers: times checked", R + "test_evaluate_times_that_are_not_numbers"),
+    ("`comfort.weighting_magnitude([1e300])`", "NaN", "comfort: `MAX_FREQUENCY` 1 MHz",
+     R + "test_comfort_frequency_and_sampling_rate_ceilings"),
+    ("`comfort.assess_time_history(a, fs=1e300)`", "ValueError (argmin of empty)",
+     "comfort: fs ceiling", R + "test_comfort_frequency_and_sampling_rate_ceilings"),
+    ("`weighting_magnitude(f, name=[])`", "TypeError (unhashable)", "comfort: name type",
+     R + "test_uniform_friction_none_and_weighting_name_not_a_string"),
+    ("`BouncePitch(..., ksf=1e300)`, `BounceRoll(track=1.8e308, ...)`",
+     "LinAlgError (SVD did not converge)", "ride: matrices finite and modes computable at "
+     "set-up", R + "test_ride_model_stiffness_that_overflows_the_matrices"),
+    ("`vehdyn simulate NAME --out afile`, `vehdyn ride --out afile`", "FileExistsError",
+     "cli: output_folder", R + "test_cli_out_pointing_at_a_file"),
+    ("`vehdyn sweep --list`", "exit 2 (missing FILE)", "cli: FILE optional with --list",
+     R + "test_sweep_list_needs_no_file"),
+    ("vehicle file `name = nan`; `AxleGroup(..., name=nan)`", "a vehicle named NaN",
+     "params: Vehicle name/description/source must be strings (in `_check`)",
+     R + "test_names_that_are_not_strings"),
+    ("`SinusoidalRoad(wavelength=5e-324)`", "NaN heights", "road: wavelength >= 1 mm",
+     R + "test_sinusoidal_road_wavelength_too_short_for_its_phase"),
+    ("`swept_sine(0.05, f0=1.8e308)`, `sine_with_dwell(0.05, frequency=1.8e308)`",
+     "NaN inputs (the phase overflows)", "maneuvers: `LIMITS` on times, frequencies, rates, "
+     "shifts, amplitudes", R + "test_maneuver_parameters_whose_phase_overflows"),
+    ("`Scenario(duration=0.5, output_interval=1e300)`", "OverflowError/TypingError in "
+     "simulate; 0.5 s with output_interval 1 s: a 1-row result", "reported (full_vehicle, "
+     "lead); strict xfail", R + "test_scenario_output_interval_longer_than_the_run"),
+]

@@ -56,6 +56,8 @@ class AxleGroup:
     name: str = "axle"
 
     def __post_init__(self) -> None:
+        if not isinstance(self.name, str):
+            raise ParameterError("AxleGroup.name", self.name, "must be a string")
         object.__setattr__(self, "x", check_finite(f"AxleGroup[{self.name}].x", self.x))
         object.__setattr__(self, "cornering_stiffness", check_positive(
             f"AxleGroup[{self.name}].cornering_stiffness", self.cornering_stiffness))

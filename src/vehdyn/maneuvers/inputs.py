@@ -37,12 +37,28 @@ def _t(t):
     return finite_array("t", t, "s")
 
 
+#: Bounds of the inputs' parameters (far beyond any manoeuvre; outside them the phase
+#: 2 pi f t or rate t overflows to inf and the input to NaN): times [s], frequencies [Hz],
+#: rates [1/s], shifts [-] and amplitudes (rad or N m).
+LIMITS = {"time": (0.0, 1e6), "frequency": (1e-6, 1e4), "rate": (1e-6, 1e6),
+          "shift": (-1e6, 1e6), "amplitude": (-1e9, 1e9), "cycles": (1e-6, 1e6)}
+
+
+def _bounded(field, value, kind, allow_zero=False):
+    lo, hi = LIMITS[kind]
+    v = check_finite(field, value) if kind in ("shift", "amplitude") else check_positive(
+        field, value, allow_zero=allow_zero)
+    if not (lo <= v or (allow_zero and v == 0.0)) or v > hi:
+        raise ParameterError(field, value, f"must lie in [{lo:g}, {hi:g}] ({kind})")
+    return v
+
+
 def _angle(field, value):
     if isinstance(value, str):
         from ..units import to_si
 
-        return to_si(value, "rad", field=field)
-    return check_finite(field, value)
+        value = to_si(value, "rad", field=field)
+    return _bounded(field, value, "amplitude")
 
 
 class Step:
@@ -50,7 +66,7 @@ class Step:
 
     def __init__(self, amplitude: float, t0: float = 0.0) -> None:
         self.amplitude = _angle("step.amplitude", amplitude)
-        self.t0 = check_positive("step.t0", t0, allow_zero=True)
+        self.t0 = _bounded("step.t0", t0, "time", allow_zero=True)
 
     def __call__(self, t):
         return np.where(_t(t) >= self.t0, self.amplitude, 0.0)
@@ -68,8 +84,8 @@ class RampStep:
 
     def __init__(self, amplitude: float, t0: float = 0.0, rise_time: float = 0.15) -> None:
         self.amplitude = _angle("ramp_step.amplitude", amplitude)
-        self.t0 = check_positive("ramp_step.t0", t0, allow_zero=True)
-        self.rise_time = check_positive("ramp_step.rise_time", rise_time)
+        self.t0 = _bounded("ramp_step.t0", t0, "time", allow_zero=True)
+        self.rise_time = _bounded("ramp_step.rise_time", rise_time, "time")
 
     def __call__(self, t):
         s = np.clip((_t(t) - self.t0) / self.rise_time, 0.0, 1.0)
@@ -89,8 +105,8 @@ class TanhRamp:
 
     def __init__(self, amplitude: float, rate: float = 25.0, shift: float = 3.0) -> None:
         self.amplitude = _angle("tanh_ramp.amplitude", amplitude)
-        self.rate = check_positive("tanh_ramp.rate", rate)
-        self.shift = check_finite("tanh_ramp.shift", shift)
+        self.rate = _bounded("tanh_ramp.rate", rate, "rate")
+        self.shift = _bounded("tanh_ramp.shift", shift, "shift")
 
     def __call__(self, t):
         return self.amplitude * (1.0 + np.tanh(self.rate * _t(t) - self.shift))
@@ -110,9 +126,9 @@ class Sine:
     def __init__(self, amplitude: float, frequency: float, t0: float = 0.0,
                  cycles: float = 1.0) -> None:
         self.amplitude = _angle("sine.amplitude", amplitude)
-        self.frequency = check_positive("sine.frequency", frequency)
-        self.t0 = check_positive("sine.t0", t0, allow_zero=True)
-        self.cycles = check_positive("sine.cycles", cycles)
+        self.frequency = _bounded("sine.frequency", frequency, "frequency")
+        self.t0 = _bounded("sine.t0", t0, "time", allow_zero=True)
+        self.cycles = _bounded("sine.cycles", cycles, "cycles")
 
     @property
     def duration(self) -> float:
@@ -140,10 +156,10 @@ class SweptSine:
     def __init__(self, amplitude: float, f0: float = 0.1, f1: float = 3.0,
                  duration: float = 20.0, t0: float = 0.0, law: str = "linear") -> None:
         self.amplitude = _angle("swept_sine.amplitude", amplitude)
-        self.f0 = check_positive("swept_sine.f0", f0)
-        self.f1 = check_positive("swept_sine.f1", f1)
-        self.duration = check_positive("swept_sine.duration", duration)
-        self.t0 = check_positive("swept_sine.t0", t0, allow_zero=True)
+        self.f0 = _bounded("swept_sine.f0", f0, "frequency")
+        self.f1 = _bounded("swept_sine.f1", f1, "frequency")
+        self.duration = _bounded("swept_sine.duration", duration, "time")
+        self.t0 = _bounded("swept_sine.t0", t0, "time", allow_zero=True)
         if law not in ("linear", "log"):
             raise ParameterError("swept_sine.law", law, "must be 'linear' or 'log'")
         if law == "log" and self.f1 == self.f0:
@@ -185,9 +201,9 @@ class SineWithDwell:
     def __init__(self, amplitude: float, frequency: float = 0.7, dwell: float = 0.5,
                  t0: float = 0.0) -> None:
         self.amplitude = _angle("sine_with_dwell.amplitude", amplitude)
-        self.frequency = check_positive("sine_with_dwell.frequency", frequency)
-        self.dwell = check_positive("sine_with_dwell.dwell", dwell, allow_zero=True)
-        self.t0 = check_positive("sine_with_dwell.t0", t0, allow_zero=True)
+        self.frequency = _bounded("sine_with_dwell.frequency", frequency, "frequency")
+        self.dwell = _bounded("sine_with_dwell.dwell", dwell, "time", allow_zero=True)
+        self.t0 = _bounded("sine_with_dwell.t0", t0, "time", allow_zero=True)
 
     @property
     def duration(self) -> float:
@@ -225,8 +241,8 @@ class PseudoRandom:
     def __init__(self, rms: float, f_max: float = 2.0, f_min: float = 0.05, n_tones: int = 64,
                  seed: int = 0, t0: float = 0.0, fade_in: float = 0.5) -> None:
         self.rms = check_positive("pseudo_random.rms", _angle("pseudo_random.rms", rms))
-        self.f_max = check_positive("pseudo_random.f_max", f_max)
-        self.f_min = check_positive("pseudo_random.f_min", f_min, allow_zero=True)
+        self.f_max = _bounded("pseudo_random.f_max", f_max, "frequency")
+        self.f_min = _bounded("pseudo_random.f_min", f_min, "frequency", allow_zero=True)
         if self.f_min >= self.f_max:
             raise ParameterError("pseudo_random.f_min", f_min, f"must be < f_max ({f_max:g} Hz)")
         if not isinstance(n_tones, (int, np.integer)) or n_tones < 1 or n_tones > 10000:
@@ -235,8 +251,8 @@ class PseudoRandom:
             raise ParameterError("pseudo_random.seed", seed, "must be an int")
         self.n_tones = int(n_tones)
         self.seed = int(seed)
-        self.t0 = check_positive("pseudo_random.t0", t0, allow_zero=True)
-        self.fade_in = check_positive("pseudo_random.fade_in", fade_in, allow_zero=True)
+        self.t0 = _bounded("pseudo_random.t0", t0, "time", allow_zero=True)
+        self.fade_in = _bounded("pseudo_random.fade_in", fade_in, "time", allow_zero=True)
         rng = np.random.default_rng(self.seed)
         self.frequencies = np.linspace(self.f_min, self.f_max, self.n_tones + 1)[1:]
         self.phases = rng.uniform(0.0, 2 * np.pi, self.n_tones)
@@ -288,7 +304,7 @@ def lane_change(amplitude: float, duration: float, delay: float = 0.0) -> Sine:
     ME 513 Useful Matlab codes, "input: full sine with delay for lane change maneuver"
     (1.9 deg, 8 s, 1 s delay in the slides).
     """
-    return Sine(amplitude, 1.0 / check_positive("lane_change.duration", duration), delay, 1.0)
+    return Sine(amplitude, 1.0 / _bounded("lane_change.duration", duration, "time"), delay, 1.0)
 
 
 def swept_sine(amplitude: float, f0: float = 0.1, f1: float = 3.0, duration: float = 20.0,

@@ -59,6 +59,9 @@ class Vehicle(ParamsBase):
                 self.unsprung_cg_height,
                 f"must be below cg_height ({self.cg_height:g} m)",
             )
+        for name in ("name", "description", "source"):
+            if not isinstance(getattr(self, name), str):
+                raise ParameterError(f"Vehicle.{name}", getattr(self, name), "must be a string")
         check_vehicle_plausibility(self)
 
     # -- geometry and loads -------------------------------------------------------------

@@ -192,6 +192,8 @@ class SinusoidalRoad(RoadEvent):
         super().__init__(x0, **kw)
         self.amplitude = check_finite("amplitude", amplitude)
         self.wavelength = check_positive("wavelength", wavelength)
+        if self.wavelength < 1e-3:  # 2 pi x / wavelength overflows (NaN heights) far below
+            raise ParameterError("wavelength", wavelength, "must be >= 1 mm")
         self.phase = check_finite("phase", phase)
         self.phase_right = check_finite("phase_right", phase_right)
         self.x_end = None if x_end is None else check_finite("x_end", x_end)
