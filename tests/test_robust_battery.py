@@ -178,3 +178,21 @@ def test_the_road_is_the_profile_wherever_the_car_drives():
     z, x = res["road_height_fl"], res["x"]
     far = x > 250.0
     assert far.any() and np.std(z[far]) > 0.5 * np.std(z[~far])
+
+
+@pytest.mark.xfail(strict=True, reason="full_vehicle/loop.py _check (reported): |heave| > 1 m is "
+                   "a hard-coded divergence, absolute, not relative to the road: a gentle "
+                   "1.2 m rise over 40 m (3 %) stops the run with 'divergence' at 2.7 s")
+def test_a_gentle_rise_of_the_road_is_not_a_divergence():
+    simulate(Scenario(vehicle=CAR, speed=20.0, road=vd.road.Step(20.0, height=1.2, ramp=40.0),
+                      duration=5.0))
+
+
+@pytest.mark.xfail(strict=True, reason="full_vehicle initial_state (reported): the car starts in "
+                   "its static equilibrium on z = 0 whatever the road height under its wheels: "
+                   "on FlatRoad(z0=1.5) the tires start 1.5 m deep and the car is launched "
+                   "(wheel_lift at 0.04 s)")
+def test_a_car_starts_on_a_raised_flat_road():
+    res = simulate(Scenario(vehicle=CAR, speed=20.0, road=vd.road.FlatRoad(z0=1.5),
+                            duration=1.0))
+    assert np.max(np.abs(res["vertical_acceleration"])) < 0.1
