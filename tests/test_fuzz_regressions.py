@@ -185,3 +185,11 @@ def test_sinusoidal_road_wavelength_too_short_for_its_phase():
 def test_maneuver_parameters_whose_phase_overflows(make):
     with pytest.raises(ParameterError, match=r"must lie in"):
         make()  # was: NaN inputs
+
+
+@pytest.mark.xfail(strict=True, reason="vehdyn.full_vehicle.Scenario (lead, reported): a step "
+                   "of 5e-324 s gives OverflowError (round(inf) in the output-interval check); "
+                   "bound dt below (e.g. >= 1 us) and the number of steps and rows above")
+def test_scenario_with_a_denormal_step():
+    with pytest.raises(ParameterError):
+        Scenario(dt=5e-324)

@@ -90,15 +90,18 @@ def render_report(wall: float) -> str:
         "for it (loading, then the models built from what loaded); the outcome columns count "
         "calls.",
         "",
+        "`known finding`: calls that hit a bug reported to the owner of a file this work may "
+        "not edit (listed below with its strict-xfail test), counted instead of failing.",
+        "",
         "| kind | what is fuzzed | cases | calls | worked | ParameterError | SimulationError | "
-        "PlausibilityWarning | seconds |",
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "known finding | PlausibilityWarning | seconds |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for kind in sorted(fuzzkit.COUNTS):
         c = fuzzkit.COUNTS[kind]
         lines.append(f"| {kind} | {KINDS.get(kind, '')} | {c['cases']} | {c['calls']} | "
                      f"{c['worked']} | "
-                     f"{c['ParameterError']} | {c['SimulationError']} | "
+                     f"{c['ParameterError']} | {c['SimulationError']} | {c['known finding']} | "
                      f"{c['PlausibilityWarning']} | {fuzzkit.SECONDS[kind]:.0f} |")
     lines += ["", "## Failures in this run", ""]
     if run["failed"]:

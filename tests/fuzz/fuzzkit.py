@@ -109,6 +109,21 @@ def check_parameter_error(exc: ParameterError) -> None:
     assert leaf in msg, f"message does not name the field {exc.field!r}: {msg}"
 
 
+#: Findings reported to the owners of files this work may not edit, each with a strict-xfail
+#: regression test in tests/test_fuzz_regressions.py: (exception type, file the exception
+#: comes from). The fuzz run counts them as "known finding" instead of failing on them.
+KNOWN = [(OverflowError, "full_vehicle/scenario.py"),   # Scenario(dt=5e-324): round(inf)
+         (OverflowError, "full_vehicle/model.py")]      # output_interval=1e300: int too big
+
+
+def _known(exc: BaseException) -> bool:
+    import traceback
+
+    frames = traceback.extract_tb(exc.__traceback__)
+    last = frames[-1].filename.replace("\\", "/") if frames else ""
+    return any(isinstance(exc, t) and last.endswith(f) for t, f in KNOWN)
+
+
 def case(kind: str) -> None:
     """Count one generated input of ``kind`` (a case; its checks are counted as calls)."""
     COUNTS[kind]["cases"] += 1
@@ -136,6 +151,11 @@ def outcome(kind: str, fn, *args, simulation: bool = False, nan_ok: bool = False
                 raise
             assert math.isfinite(exc.time) and exc.time >= 0.0, exc
             COUNTS[kind]["SimulationError"] += 1
+            return None
+        except Exception as exc:
+            if not _known(exc):
+                raise
+            COUNTS[kind]["known finding"] += 1
             return None
         finally:
             SECONDS[kind] += time.perf_counter() - t0
@@ -406,6 +426,8 @@ BUGS: list[tuple[str, str, str, str]] = [
     ("`swept_sine(0.05, f0=1.8e308)`, `sine_with_dwell(0.05, frequency=1.8e308)`",
      "NaN inputs (the phase overflows)", "maneuvers: `LIMITS` on times, frequencies, rates, "
      "shifts, amplitudes", R + "test_maneuver_parameters_whose_phase_overflows"),
+    ("`Scenario(dt=5e-324)`", "OverflowError (round(inf))", "reported (full_vehicle, lead); "
+     "strict xfail; counted as known finding", R + "test_scenario_with_a_denormal_step"),
     ("`Scenario(duration=0.5, output_interval=1e300)`", "OverflowError/TypingError in "
      "simulate; 0.5 s with output_interval 1 s: a 1-row result", "reported (full_vehicle, "
      "lead); strict xfail", R + "test_scenario_output_interval_longer_than_the_run"),
