@@ -67,7 +67,7 @@ def test_study_path_that_is_a_folder(tmp_path):
 @pytest.mark.parametrize("speed", [6e-176, 1e-300, 1e-4, 1e200])
 def test_bicycle_speed_outside_its_range(speed):
     bike = vd.handling.Bicycle(mass=1400, yaw_inertia=1750, a=1.42, b=1.03, cf=75000, cr=1e5)
-    with pytest.raises(ParameterError, match=r"speed.*\[0\.001, 1000\] m/s"):
+    with pytest.raises(ParameterError, match=r"speed.*\[0\.001, 1e\+06\] m/s"):
         bike.eigenvalues(speed)  # was: NaN eigenvalues (U^2 underflows)
     assert np.all(np.isfinite(bike.eigenvalues(1e-3)))
 

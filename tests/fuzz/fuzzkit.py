@@ -394,7 +394,7 @@ BUGS: list[tuple[str, str, str, str]] = [
     ("`vehdyn run dir.toml` (a folder)", "IsADirectoryError", "study: a path must be a file",
      R + "test_study_path_that_is_a_folder"),
     ("`Bicycle(...).eigenvalues(6e-176)`", "NaN eigenvalues (U^2 underflows)",
-     "handling: `SPEED_RANGE` 1 mm/s..1 km/s", R + "test_bicycle_speed_outside_its_range"),
+     "handling: `SPEED_RANGE` 1 mm/s..1e6 m/s", R + "test_bicycle_speed_outside_its_range"),
     ("`Bicycle(..., cr=2.03e158)`", "NaN and a zero eigenvalue", "handling: `BICYCLE_RANGES`",
      R + "test_bicycle_stiffness_far_beyond_a_vehicle"),
     ("`MultiAxle(1e-300, 1750, axles)`", "NaN gains", "handling: MultiAxle/AxleGroup ranges",

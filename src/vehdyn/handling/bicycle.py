@@ -54,8 +54,9 @@ BICYCLE_RANGES = {"mass": (1.0, 1e6, "kg"), "yaw_inertia": (0.1, 1e9, "kg m^2"),
                   "cf": (1.0, 1e8, "N/rad"), "cr": (1.0, 1e8, "N/rad")}
 
 #: Speeds [m/s] the linear models accept: they divide by U (below 1 mm/s the eigenvalues
-#: exceed 1e8 1/s and U^2 underflows near 1e-154 m/s); above 1 km/s nothing is a road vehicle.
-SPEED_RANGE = (1e-3, 1e3)
+#: exceed 1e8 1/s and U^2 underflows near 1e-154 m/s); the upper end (far above any vehicle)
+#: leaves room for the closed forms' high-speed limits (K U^2 overflows near 1e154 m/s).
+SPEED_RANGE = (1e-3, 1e6)
 _SPEED_ALLOWED = (f"must be a finite speed in [{SPEED_RANGE[0]:g}, {SPEED_RANGE[1]:g}] m/s "
                   "(the model divides by U)")
 

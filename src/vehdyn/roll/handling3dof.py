@@ -94,8 +94,8 @@ def _speed(U) -> float:
 
         U = to_si(U, "m/s", field="speed")
     v = check_positive("speed", U)
-    if not 1e-3 <= v <= 1e3:  # the model divides by U (as vehdyn.handling.SPEED_RANGE)
-        raise ParameterError("speed", U, "must be a finite speed in [0.001, 1000] m/s "
+    if not 1e-3 <= v <= 1e6:  # the model divides by U (as vehdyn.handling.SPEED_RANGE)
+        raise ParameterError("speed", U, "must be a finite speed in [0.001, 1e+06] m/s "
                              "(the model divides by U)")
     return v
 
