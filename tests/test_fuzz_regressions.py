@@ -193,3 +193,10 @@ def test_maneuver_parameters_whose_phase_overflows(make):
 def test_scenario_with_a_denormal_step():
     with pytest.raises(ParameterError):
         Scenario(dt=5e-324)
+
+
+def test_vehicle_mass_that_overflows_its_weight():
+    with pytest.raises(ParameterError, match=r"Vehicle\.mass.*at most 1e\+09"):
+        CAR.replace(mass=1.265981080888955e308)  # was: NaN in the derived figures
+    with pytest.raises(ParameterError, match=r"Vehicle\.front\.spring_stiffness"):
+        CAR.replace(front=CAR.front.replace(spring_stiffness=1e300))

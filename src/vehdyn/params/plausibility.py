@@ -9,6 +9,7 @@ where the car can still be simulated; every message names the field and its valu
 
 Thresholds (documented in ``docs/reliability.md``):
 
+- every parameter at most :data:`MAX_MAGNITUDE` (1e9) in SI units (error);
 - sprung CG: strictly between the axles and above the ground (error otherwise);
 - roll axis below the sprung CG at the CG's station (warning otherwise: the body would lean
   into the turn);
@@ -28,7 +29,8 @@ import warnings
 from ..conventions import GRAVITY
 from ..errors import ParameterError, PlausibilityWarning
 
-__all__ = ["check_vehicle", "MAX_STATIC_DEFLECTION", "DYNAMIC_INDEX_RANGE", "GYRATION_RANGE"]
+__all__ = ["check_vehicle", "MAX_MAGNITUDE", "MAX_STATIC_DEFLECTION", "DYNAMIC_INDEX_RANGE",
+           "GYRATION_RANGE"]
 
 #: Largest static deflection [m] of an axle's springs under the sprung mass before a warning.
 MAX_STATIC_DEFLECTION = 0.5
@@ -42,8 +44,27 @@ def _warn(field: str, value: float, why: str) -> None:
     warnings.warn(f"{field} = {value:g}: {why}", PlausibilityWarning, stacklevel=6)
 
 
+#: Largest magnitude of any parameter in SI units (a 1000 t vehicle, a 1e9 N/m spring): far
+#: beyond any road vehicle; products of larger values overflow to inf and then NaN.
+MAX_MAGNITUDE = 1e9
+
+
+def _magnitudes(obj, prefix: str) -> None:
+    import dataclasses
+
+    for f in dataclasses.fields(obj):
+        val = getattr(obj, f.name)
+        name = f"{prefix}.{f.name}"
+        if dataclasses.is_dataclass(val):
+            _magnitudes(val, name)
+        elif isinstance(val, float) and abs(val) > MAX_MAGNITUDE:
+            raise ParameterError(name, val, f"must be at most {MAX_MAGNITUDE:g} in SI units "
+                                 "(far beyond any road vehicle; products with it overflow)")
+
+
 def check_vehicle(v) -> None:
     """Cross-field plausibility of a :class:`vehdyn.Vehicle` (called by its ``_check``)."""
+    _magnitudes(v, "Vehicle")
     L = v.a + v.b
     m_s = v.mass - v.front.unsprung_mass - v.rear.unsprung_mass
     a_s, b_s, h_s = v.sprung_cg()
