@@ -196,7 +196,7 @@ def test_scenario_with_a_denormal_step():
 
 
 def test_vehicle_mass_that_overflows_its_weight():
-    with pytest.raises(ParameterError, match=r"Vehicle\.mass.*at most 1e\+09"):
+    with pytest.raises(ParameterError, match=r"Vehicle\.mass.*at most 1e\+30"):
         CAR.replace(mass=1.265981080888955e308)  # was: NaN in the derived figures
     with pytest.raises(ParameterError, match=r"Vehicle\.front\.spring_stiffness"):
         CAR.replace(front=CAR.front.replace(spring_stiffness=1e300))

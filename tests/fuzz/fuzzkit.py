@@ -422,7 +422,7 @@ BUGS: list[tuple[str, str, str, str]] = [
      "params: Vehicle name/description/source must be strings (in `_check`)",
      R + "test_names_that_are_not_strings"),
     ("vehicle file `mass = 1.27e308` (the large run)", "NaN in the derived figures (m g "
-     "overflows)", "params: every vehicle parameter at most 1e9 in SI units (`_check`)",
+     "overflows)", "params: every vehicle parameter at most 1e30 in SI units (`_check`)",
      R + "test_vehicle_mass_that_overflows_its_weight"),
     ("`SinusoidalRoad(wavelength=5e-324)`", "NaN heights", "road: wavelength >= 1 mm",
      R + "test_sinusoidal_road_wavelength_too_short_for_its_phase"),

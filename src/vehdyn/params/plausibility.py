@@ -9,7 +9,7 @@ where the car can still be simulated; every message names the field and its valu
 
 Thresholds (documented in ``docs/reliability.md``):
 
-- every parameter at most :data:`MAX_MAGNITUDE` (1e9) in SI units (error);
+- every parameter at most :data:`MAX_MAGNITUDE` (1e30) in SI units (error);
 - sprung CG: strictly between the axles and above the ground (error otherwise);
 - roll axis below the sprung CG at the CG's station (warning otherwise: the body would lean
   into the turn);
@@ -44,9 +44,10 @@ def _warn(field: str, value: float, why: str) -> None:
     warnings.warn(f"{field} = {value:g}: {why}", PlausibilityWarning, stacklevel=6)
 
 
-#: Largest magnitude of any parameter in SI units (a 1000 t vehicle, a 1e9 N/m spring): far
-#: beyond any road vehicle; products of larger values overflow to inf and then NaN.
-MAX_MAGNITUDE = 1e9
+#: Largest magnitude of any parameter in SI units: far beyond any road vehicle (rigid-limit
+#: studies use 1e11 N/m springs), low enough that products of ten of them stay finite
+#: (values near 1e308 overflow to inf and then NaN).
+MAX_MAGNITUDE = 1e30
 
 
 def _magnitudes(obj, prefix: str) -> None:
