@@ -190,9 +190,10 @@ def test_maneuver_parameters_whose_phase_overflows(make):
 @pytest.mark.xfail(strict=True, reason="vehdyn.full_vehicle.Scenario (lead, reported): a step "
                    "of 5e-324 s gives OverflowError (round(inf) in the output-interval check); "
                    "bound dt below (e.g. >= 1 us) and the number of steps and rows above")
-def test_scenario_with_a_denormal_step():
-    with pytest.raises(ParameterError):
-        Scenario(dt=5e-324)
+@pytest.mark.parametrize("kw", [dict(dt=5e-324), dict(dt=5e-324, output_interval=5e-324)])
+def test_scenario_with_a_denormal_step(kw):
+    with pytest.raises(ParameterError):  # the second: accepted, then n_steps overflows
+        Scenario(**kw).n_steps
 
 
 def test_vehicle_mass_that_overflows_its_weight():

@@ -177,10 +177,18 @@ def runnable(scn, max_steps: int = 2000) -> bool:
     full_vehicle findings (``output_interval`` longer than the run, or ``duration`` below one
     step: 0 steps and a 1-row result, or an OverflowError; see
     ``tests/test_fuzz_regressions.py``), which are counted as ``known finding``."""
-    if scn.output_interval > scn.duration or scn.n_steps < 1:
-        COUNTS["scenario_toml" if max_steps == 3000 else "api"]["known finding"] += 1
+    kind = "scenario_toml" if max_steps == 3000 else "api"
+    try:
+        n = scn.n_steps
+    except OverflowError as exc:  # Scenario(dt=5e-324, output_interval=5e-324): round(inf)
+        if not _known(exc):
+            raise
+        COUNTS[kind]["known finding"] += 1
         return False
-    return scn.n_steps <= max_steps
+    if scn.output_interval > scn.duration or n < 1:
+        COUNTS[kind]["known finding"] += 1
+        return False
+    return n <= max_steps
 
 
 # -- value strategies ---------------------------------------------------------------------
