@@ -193,7 +193,7 @@ def test_maneuver_parameters_whose_phase_overflows(make):
 @pytest.mark.parametrize("kw", [dict(dt=5e-324), dict(dt=5e-324, output_interval=5e-324)])
 def test_scenario_with_a_denormal_step(kw):
     with pytest.raises(ParameterError):  # the second: accepted, then n_steps overflows
-        Scenario(**kw).n_steps
+        assert Scenario(**kw).n_steps >= 1
 
 
 def test_vehicle_mass_that_overflows_its_weight():
