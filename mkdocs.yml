@@ -27,6 +27,7 @@ nav:
       - Standard tests: guide/standard-tests.md
       - The AFS study: afs-study.md
       - Sweeps: sweep.md
+      - Reliability: reliability.md
       - Results and export: results.md
       - Command line: cli.md
       - Examples: examples.md

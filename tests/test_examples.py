@@ -49,7 +49,8 @@ def test_example_runs(name, tmp_path, monkeypatch, capsys):
     runpy.run_path(str(EXAMPLES / name), run_name="__main__")
     out = capsys.readouterr().out
     assert out.strip(), "an example prints what it found"
-    written = [p for p in tmp_path.rglob("*") if p.is_file()]
+    # (a hidden file such as the folder's write lock, .vehdyn.lock, is not a result)
+    written = [p for p in tmp_path.rglob("*") if p.is_file() and not p.name.startswith(".")]
     assert written, "an example writes its figures into the folder it is given"
     assert all(p.stat().st_size > 0 for p in written)
     assert all(str(tmp_path) in line or not line.startswith("/")

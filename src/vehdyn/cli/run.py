@@ -114,23 +114,32 @@ def register(app: typer.Typer) -> None:
         t0 = time.perf_counter()
         first = {}
         show_bar = not (state["quiet"] or as_json)
-        with typer.progressbar(length=total, label="running", show_pos=True,
-                               file=None if show_bar else _Null()) as bar:
-            last = [0]
+        sr = None
+        try:
+            with typer.progressbar(length=total, label="running", show_pos=True,
+                                   file=None if show_bar else _Null()) as bar:
+                last = [0]
 
-            def progress(done, _total, label):
-                if done == 1:
-                    first["t"] = time.perf_counter() - t0
-                bar.label = f"{label:38.38s}"
-                bar.update(done - last[0])
-                last[0] = done
+                def progress(done, _total, label):
+                    if done == 1:
+                        first["t"] = time.perf_counter() - t0
+                    bar.label = f"{label:38.38s}"
+                    bar.update(done - last[0])
+                    last[0] = done
 
-            sr = run_study(st, progress=progress)
-        t_runs = time.perf_counter() - t0
-        anim = None
-        if animation:
-            anim = _pick_animation(sr)
-        page = write_study_report(sr, folder, animate=anim)
+                sr = run_study(st, progress=progress)
+            t_runs = time.perf_counter() - t0
+            note = ""
+            if sr.interrupted:
+                note = (f"Interrupted (Ctrl-C): {len(sr.runs)} of {total} runs finished; "
+                        "the tables and figures show those only.")
+            anim = _pick_animation(sr) if animation else None
+            page = write_study_report(sr, folder, note=note, animate=anim)
+        except KeyboardInterrupt:  # before any run finished, or while writing (atomic files)
+            what = ("before any run finished; nothing written" if sr is None else
+                    "while writing the report; the files written are whole, the rest missing")
+            say(f"\ninterrupted {what} ({folder})", err=True)
+            raise typer.Exit(130) from None
         wall = time.perf_counter() - t0
         timing = {"wall_time": wall, "runs_time": t_runs, "first_run_time": first.get("t"),
                   "compiled": cold}
@@ -138,14 +147,18 @@ def register(app: typer.Typer) -> None:
             echo_json({"study": st.name, "summary": sr.summary.to_dict(orient="records"),
                        "improvement": sr.improvement.to_dict(orient="records"),
                        "units": sr.units, "files": [str(page), str(folder / "summary.csv")],
-                       "timing": timing})
-            return
-        _print_tables(sr)
-        note = ""
-        if cold and first.get("t") is not None:
-            note = (f"; the first run included compiling the model once "
-                    f"({first['t']:.1f} s)")
-        say(f"\nwrote {folder / 'summary.csv'} and {page} ({wall:.1f} s{note})")
+                       "timing": timing, "interrupted": sr.interrupted})
+        else:
+            _print_tables(sr)
+            note = ""
+            if cold and first.get("t") is not None:
+                note = (f"; the first run included compiling the model once "
+                        f"({first['t']:.1f} s)")
+            say(f"\nwrote {folder / 'summary.csv'} and {page} ({wall:.1f} s{note})")
+        if sr.interrupted:
+            say(f"interrupted: kept the {len(sr.runs)} of {total} runs that finished "
+                f"(in {folder}); exit status 130", err=True)
+            raise typer.Exit(130)
 
 
 def _pick_animation(sr):

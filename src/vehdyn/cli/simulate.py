@@ -100,6 +100,10 @@ def register(app: typer.Typer) -> None:
         except SimulationError as exc:
             failed = exc
             res = exc.result
+        except KeyboardInterrupt:
+            typer.echo(f"\ninterrupted: {scn.name} did not finish; nothing written to {folder}",
+                       err=True)
+            raise typer.Exit(130) from None
         wall = time.perf_counter() - t0
         s = {"scenario": scn.name, "description": scn.description,
              "status": "ok" if failed is None else str(failed),

@@ -109,6 +109,7 @@ from .physics import (
     low_speed_slip_damping,
     low_speed_weight,
     road_height,
+    sliding_deflection_release,
     speed_driver_torques,
     transient_slip_rate,
     wheel_centre_velocity,
@@ -237,13 +238,22 @@ def rhs(t, s, inp, P, road, fric, tfam, tcode, tpar, ds, aux, W, full):
                                               P.inv_relaxation_longitudinal[i])
         ds[S_TANA + i] = transient_slip_rate(vyw, vxw, s[S_TANA + i],
                                              P.inv_relaxation_lateral[i])
+        mu = friction_at(fric, xw, yw)
+        if abs(vxw) < P.low_speed_blend and fz > 0.0:  # a slid tire's deflection released
+            wl = low_speed_weight(vxw, P.low_speed_blend)
+            ds[S_KAPPA + i] += sliding_deflection_release(
+                s[S_KAPPA + i], vsx, mu * fz * P.sliding_compliance_x[i], wl,
+                P.inv_brake_hold_time)
+            ds[S_TANA + i] += sliding_deflection_release(
+                s[S_TANA + i], vyw, mu * fz * P.sliding_compliance_y[i], wl,
+                P.inv_brake_hold_time)
         W.fz[i] = fz
         W.tana[i] = s[S_TANA + i]
         W.kappa[i] = s[S_KAPPA + i]
         W.vxw[i] = vxw
         W.vyw[i] = vyw
         W.vsx[i] = vsx
-        W.mu[i] = friction_at(fric, xw, yw)
+        W.mu[i] = mu
         W.rl[i] = P.unloaded_radius[i] - (pen if pen > 0.0 else 0.0)  # loaded radius
         W.zroad[i] = zr
         aux[AC_FZ + i] = fz

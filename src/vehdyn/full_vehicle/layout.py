@@ -94,12 +94,14 @@ STATUS_ROLLOVER = 2
 STATUS_SPIN_OUT = 3
 STATUS_NAN = 4
 STATUS_DIVERGENCE = 5
+STATUS_ROAD_END = 6
 STATUS_NAMES = {
     STATUS_WHEEL_LIFT: "wheel_lift",
     STATUS_ROLLOVER: "rollover",
     STATUS_SPIN_OUT: "spin_out",
     STATUS_NAN: "nan",
     STATUS_DIVERGENCE: "divergence",
+    STATUS_ROAD_END: "road_end",
 }
 
 METHOD_RK4 = 0

@@ -45,6 +45,7 @@ from .layout import (
     AC_FZ,
     AC_GAP,
     AC_MU,
+    AC_ZROAD,
     I_A_TARGET,
     I_BRAKE,
     I_DRIVE,
@@ -76,6 +77,7 @@ from .layout import (
     STATUS_DIVERGENCE,
     STATUS_NAN,
     STATUS_OK,
+    STATUS_ROAD_END,
     STATUS_ROLLOVER,
     STATUS_SPIN_OUT,
     STATUS_WHEEL_LIFT,
@@ -100,8 +102,12 @@ def _check(s, aux, P, dt, lift_timer):
         return STATUS_NAN, lift_timer
     u = s[S_U]
     v = s[S_V]
-    if abs(u) > P.max_speed or abs(v) > P.max_speed or abs(s[S_Z]) > 1.0:
+    # heave relative to the road under the car (a 1.2 m rise of the road is not a divergence)
+    z_road = 0.25 * (aux[AC_ZROAD] + aux[AC_ZROAD + 1] + aux[AC_ZROAD + 2] + aux[AC_ZROAD + 3])
+    if abs(u) > P.max_speed or abs(v) > P.max_speed or abs(s[S_Z] - z_road) > 1.0:
         return STATUS_DIVERGENCE, lift_timer
+    if s[S_X] > P.road_x_hi or s[S_X] < P.road_x_lo:
+        return STATUS_ROAD_END, lift_timer
     if abs(s[S_PHI]) > P.max_roll:
         return STATUS_ROLLOVER, lift_timer
     if abs(s[S_R]) > P.max_yaw_rate:

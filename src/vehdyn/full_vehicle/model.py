@@ -9,6 +9,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..conventions import GRAVITY as G
 from ..errors import ParameterError, SimulationError
 from ..maneuvers.base import evaluate
 from ..params import Vehicle
@@ -18,6 +19,7 @@ from . import layout as L
 from .kernel import derivative
 from .loop import integrate
 from .packing import pack_parameters
+from .physics import road_height
 from .scenario import ModelOptions, Scenario, Wind
 from .tire_set import pack_tire_set
 
@@ -169,19 +171,36 @@ def _profile_range(road) -> tuple[float, float]:
     return lo, hi
 
 
-def _road_arrays(scn: Scenario, n_steps: int):
-    """Sample the road's wheel tracks for the compiled loop.
+def _distance_bound(scn: Scenario, n_steps: int, drive) -> float:
+    """A bound on the distance [m] the car can cover in the run: 1.3 x its speed bound (the
+    initial speed, the driver's largest target speed, 1 m/s) over the duration, plus the
+    distance a scripted drive torque (``drive``, the sampled input) could add accelerating
+    at most ``max |T| / (m R)`` (and gravity on the grade), limited to the speed limit of
+    :class:`Limits` over the duration (the run stops there as a divergence)."""
+    veh = scn.vehicle
+    duration = n_steps * scn.dt
+    v0 = 1.3 * max(abs(scn.speed), scn.max_target_speed, 1.0)
+    radius = min(veh.front.tire.rolling_radius, veh.rear.tire.rolling_radius)
+    t_max = float(np.max(np.abs(drive))) if np.size(drive) else 0.0
+    a = min(t_max / (veh.mass * radius), 2.0 * G) + G * abs(scn.grade)
+    return min(v0 * duration + 0.5 * a * duration ** 2, scn.limits.max_speed * duration)
+
+
+def _road_arrays(scn: Scenario, n_steps: int, drive=None):
+    """Sample the road's wheel tracks for the compiled loop: ``(rows, on, x0, dx, n, x_lo,
+    x_hi)``.
 
     The tracks are sampled at the initial lateral position +/- half the front track over the
-    distance the car can cover; beyond a gridded (e.g. random) profile's range, and beyond the
-    sampled range, the end heights hold.
+    distance the car can cover (:func:`_distance_bound`), within a gridded (e.g. random)
+    profile's range. ``x_lo, x_hi`` bound the CG's X while every wheel is on the samples:
+    beyond them the run stops (``road_end``), never drives on silently on a made-up road.
     """
     if scn.road is None:
-        return np.zeros(2), 0.0, 0.0, 1.0, 1.0
+        return np.zeros(2), 0.0, 0.0, 1.0, 1.0, -math.inf, math.inf
     veh = scn.vehicle
-    v_max = max(abs(scn.speed), scn.max_target_speed, 1.0)
     x_start = -veh.b - 20.0
-    x_end = veh.a + 20.0 + 1.3 * v_max * n_steps * scn.dt + 20.0
+    reach = _distance_bound(scn, n_steps, np.zeros(1) if drive is None else drive)
+    x_end = veh.a + 20.0 + reach + 20.0
     dx = float(getattr(scn.road, "dx", _DEFAULT_ROAD_DX) or _DEFAULT_ROAD_DX)
     dx = min(dx, _DEFAULT_ROAD_DX)
     half = 0.5 * veh.front.track
@@ -194,7 +213,36 @@ def _road_arrays(scn: Scenario, n_steps: int):
     road = np.ascontiguousarray(np.concatenate([np.asarray(zl, float), np.asarray(zr, float)]))
     if not np.all(np.isfinite(road)):
         raise ParameterError("Scenario.road", "non-finite heights", "road heights must be finite")
-    return road, 1.0, float(x[0]), float(x[1] - x[0]) if x.size > 1 else 1.0, float(x.size)
+    # the wheels reach 1.2 x the wheel-base from the CG at most (overhang of steered wheels)
+    reach_w = 1.2 * max(veh.a, veh.b, 0.5 * max(veh.front.track, veh.rear.track))
+    # (a car that starts with its rear wheels before a profile's first sample sees that
+    # sample's height there; it may still reverse 1 m)
+    x_lo = min(float(x[0]) + reach_w, -1.0)
+    x_hi = float(x[-1]) - reach_w
+    return (road, 1.0, float(x[0]), float(x[1] - x[0]) if x.size > 1 else 1.0, float(x.size),
+            x_lo, x_hi)
+
+
+def _start_on_road(P, s, road) -> None:
+    """Place the car of initial state ``s`` (in place) on the road under its wheels: each
+    unsprung mass at its corner's road height, the body at the plane through them (heave at
+    the CG, pitch and roll); on a flat (or raised flat) road every spring starts at its
+    static deflection."""
+    if float(P["road_on"]) < 0.5:
+        return
+    z = np.zeros(4)
+    c, sn = math.cos(s[L.S_PSI]), math.sin(s[L.S_PSI])
+    for i in range(4):
+        xw = s[L.S_X] + P["wheel_x"][i] * c - P["wheel_y"][i] * sn
+        z[i] = road_height.py_func(road, int(P["road_row"][i]), float(P["road_x0"]),
+                                   float(P["road_dx"]), int(P["road_n"]), xw)[0]
+    xf, xr = float(P["wheel_x"][0]), float(P["wheel_x"][2])
+    zf, zr = 0.5 * (z[0] + z[1]), 0.5 * (z[2] + z[3])
+    s[L.S_ZU:L.S_ZU + 4] += z
+    s[L.S_Z] += (zf * (-xr) + zr * xf) / (xf - xr)                 # the plane at the CG
+    s[L.S_THETA] += (zr - zf) / (xf - xr)                         # nose down positive
+    yl = [float(P["wheel_y"][0]), float(P["wheel_y"][2])]
+    s[L.S_PHI] += 0.5 * ((z[0] - z[1]) / (2 * yl[0]) + (z[2] - z[3]) / (2 * yl[1]))  # left up
 
 
 def _controller_arrays(controller, vehicle: Vehicle, dt: float):
@@ -244,16 +292,18 @@ def _setup(scn: Scenario, controller=None, inputs=None) -> RunArrays:
                         bank=scn.bank)
     tfam, tc, tp = pack_tire_set(scn.vehicle)
     n = scn.n_steps
-    road, on, x0, dx, nr = _road_arrays(scn, n)
-    P["road_on"], P["road_x0"], P["road_dx"], P["road_n"] = on, x0, dx, nr
-    fric = (scn.friction or uniform_friction(1.0)).pack()
     t = np.arange(n + 1) * scn.dt
     sw = _input_array(scn.steering, t, "Scenario.steering", inputs)
     drv = _input_array(scn.drive_torque, t, "Scenario.drive_torque", inputs)
     brk = _input_array(scn.brake_torque, t, "Scenario.brake_torque", inputs)
     vt = _target_array(scn, t, inputs)
+    road, on, x0, dx, nr, x_lo, x_hi = _road_arrays(scn, n, drv)
+    P["road_on"], P["road_x0"], P["road_dx"], P["road_n"] = on, x0, dx, nr
+    P["road_x_lo"], P["road_x_hi"] = x_lo, x_hi
+    fric = (scn.friction or uniform_friction(1.0)).pack()
     cp, cmem = _controller_arrays(controller, scn.vehicle, scn.dt)
     x0s = initial_state(P, scn.speed, scn.y0, scn.heading0)
+    _start_on_road(P, x0s, road)
     method = L.METHOD_RK4 if scn.integrator == "rk4" else L.METHOD_SIE
     return RunArrays(P, tfam, tc, tp, road, fric, sw, drv, brk, vt, cp, cmem, x0s, method)
 
@@ -309,8 +359,9 @@ def simulate(scenario: Scenario, controller=None, *, state0=None) -> SimResult:
     state (layout :mod:`vehdyn.full_vehicle.layout`, default :func:`initial_state`: static
     equilibrium at the scenario's speed), e.g. for free-decay tests.
 
-    Raises :class:`vehdyn.SimulationError` (``reason`` wheel_lift, rollover, spin_out, nan or
-    divergence, with the time and the partial result) when the run leaves the model's validity.
+    Raises :class:`vehdyn.SimulationError` (``reason`` wheel_lift, rollover, spin_out, nan,
+    divergence or road_end, with the time and the partial result) when the run leaves the
+    model's validity (road_end: a wheel would leave the sampled road profile).
     """
     if isinstance(scenario, str):
         raise ParameterError("scenario", scenario,
@@ -361,4 +412,9 @@ def _status_detail(status: int, out: np.ndarray, rows: int, P: np.ndarray) -> st
                 f"deg), yaw rate {r:.2f} rad/s (limit {float(P['max_yaw_rate']):g})")
     if status == L.STATUS_NAN:
         return "a state became NaN or infinite"
+    if status == L.STATUS_ROAD_END:
+        x = last[L.O_STATE + L.S_X]
+        lo, hi = float(P["road_x_lo"]), float(P["road_x_hi"])
+        return (f"the car reached X = {x:.1f} m, the end of the road profile (the CG may "
+                f"travel from {lo:.1f} to {hi:.1f} m on it: a longer profile drives farther)")
     return "a state grew beyond its physical range"

@@ -73,6 +73,8 @@ PARAMETERS: tuple[tuple[str, tuple, str, str], ...] = (
     ("inv_wheel_inertia", _C, "1/(kg m^2)", "reciprocal of the wheel spin inertia"),
     ("inv_unsprung_mass", _C, "1/kg", "reciprocal of the corner's unsprung mass"),
     ("low_speed_damping_x", _C, "N s/m", "low-speed longitudinal slip damping"),
+    ("sliding_compliance_x", _C, "1/N", "tire mu / C_kappa: the sliding slip per unit load"),
+    ("sliding_compliance_y", _C, "1/N", "tire mu / C_alpha: the sliding slip per unit load"),
     ("low_speed_damping_y", _C, "N s/m", "low-speed lateral slip damping"),
     ("link_ratio", _C, "-", "2 h_rc / t: vertical link force per lateral force"),
     ("unsprung_ratio", _C, "-", "2 h_u / t: unsprung lateral inertia's load transfer factor"),
@@ -129,11 +131,14 @@ PARAMETERS: tuple[tuple[str, tuple, str, str], ...] = (
     ("low_speed_blend", (), "m/s", "speed below which the low-speed slip damping fades in"),
     ("smoothing_speed", (), "m/s", "regularisation speed of the rolling-resistance sign"),
     ("brake_hold_time", (), "s", "time within which a brake stops its wheel"),
+    ("inv_brake_hold_time", (), "1/s", "its reciprocal: the rate of the sliding release"),
     # -- road profile
     ("road_on", (), "-", "1 with a road profile"),
     ("road_x0", (), "m", "first sample of the profile rows"),
     ("road_dx", (), "m", "sample spacing"),
     ("road_n", (), "-", "samples per row"),
+    ("road_x_lo", (), "m", "CG x below which a wheel leaves the sampled road (a stop)"),
+    ("road_x_hi", (), "m", "CG x beyond which a wheel leaves the sampled road (a stop)"),
     # -- limits of validity
     ("max_roll", (), "rad", "rollover"),
     ("tan_max_sideslip", (), "-", "spin-out: tan of the sideslip limit (inf at 90 deg)"),
@@ -252,6 +257,8 @@ def pack_parameters(vehicle: Vehicle, *, wind=None, options=None, limits=None,
         P["inv_unsprung_mass"][i] = 1.0 / mu_c
         # low-speed damping: damping ratio zeta of the wheel-spin / tire-deflection modes
         re = tire.rolling_radius
+        P["sliding_compliance_x"][i] = tire.mu / tire.longitudinal_stiffness
+        P["sliding_compliance_y"][i] = tire.mu / tire.cornering_stiffness
         P["low_speed_damping_x"][i] = 2.0 * zeta * math.sqrt(
             tire.wheel_inertia * tire.longitudinal_stiffness / sig_k) / re
         P["low_speed_damping_y"][i] = 2.0 * zeta * math.sqrt(
@@ -306,7 +313,9 @@ def pack_parameters(vehicle: Vehicle, *, wind=None, options=None, limits=None,
     P["low_speed_blend"] = opt.low_speed_blend
     P["smoothing_speed"] = opt.brake_smoothing_speed
     P["brake_hold_time"] = opt.brake_hold_time
+    P["inv_brake_hold_time"] = 1.0 / opt.brake_hold_time
     P["road_on"], P["road_x0"], P["road_dx"], P["road_n"] = 0.0, 0.0, 1.0, 1.0
+    P["road_x_lo"], P["road_x_hi"] = -math.inf, math.inf
     P["max_roll"] = lim.max_roll
     P["max_sideslip"] = lim.max_sideslip
     P["tan_max_sideslip"] = (math.tan(lim.max_sideslip) if lim.max_sideslip < 0.5 * math.pi

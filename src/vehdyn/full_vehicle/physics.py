@@ -147,6 +147,32 @@ def low_speed_weight(speed, v_low):
     return 0.5 * (1.0 + math.cos(math.pi * s / v_low))
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def sliding_deflection_release(slip, slip_velocity, slip_limit, weight, rate):
+    """Extra rate [1/s] of a transient slip that releases, at low speed, the part of the
+    tire's deflection beyond the sliding limit once the contact moves back.
+
+    The transient slip ``s`` stands for a deflection ``sigma s`` of the carcass; a locked
+    wheel that slid to a stop keeps ``s = -1`` (a 0.1 m deflection at a 0.1 m relaxation
+    length), which no tire holds: its deflection is limited by sliding to about ``mu F_z / C``
+    (the slip ``slip_limit`` at which the linear force reaches friction). Left alone, that
+    memory has to be unwound by 0.1 m of travel when the car rocks back, with no force
+    against the motion: a braked car crept backwards on ice for 20 s. Where the slip velocity
+    ``V_s`` unloads the deflection (``s V_s < 0``) and ``|s| > slip_limit``, the excess
+    relaxes at ``rate`` [1/s]; scaled by the low-speed blend ``weight`` (0 above the blend
+    speed: no change at speed, where the relaxation ``|V_x| / sigma`` is fast anyway).
+
+    Reconstructed for vehdyn (a sliding limit of the single-contact-point transient model,
+    cf. Pacejka, *Tire and Vehicle Dynamics*, sec. 7.2 and 8.6), not taken from the seeds.
+    """
+    if slip * slip_velocity >= 0.0 or weight <= 0.0:
+        return 0.0
+    excess = abs(slip) - slip_limit
+    if excess <= 0.0:
+        return 0.0
+    return -weight * rate * math.copysign(excess, slip)
+
+
 @njit(cache=True, error_model="numpy")
 def smooth_sign(x, eps):
     """``x / sqrt(x^2 + eps^2)``: a sign function regularised over ``|x| < eps``.

@@ -71,6 +71,7 @@ from .physics import (
     low_speed_slip_damping,
     low_speed_weight,
     road_height,
+    sliding_deflection_release,
     smooth_sign,
     speed_driver_torques,
     transient_slip_rate,
@@ -229,7 +230,15 @@ def wheel_kinematics(P, st: State, angles, road, friction) -> dict:
                                                1.0 / P["relaxation_longitudinal"][i])
         out["dtana"][i] = transient_slip_rate(vyw, vxw, st.tan_alpha[i],
                                               1.0 / P["relaxation_lateral"][i])
-        out["mu"][i] = float(friction.mu(xw, yw))
+        mu = out["mu"][i] = float(friction.mu(xw, yw))
+        v_low = float(P["low_speed_blend"])
+        if abs(vxw) < v_low and fz > 0.0:  # a slid tire's deflection released
+            wl = low_speed_weight(vxw, v_low)
+            rate = 1.0 / float(P["brake_hold_time"])
+            out["dkappa"][i] += sliding_deflection_release(
+                st.kappa[i], vsx, mu * fz * P["sliding_compliance_x"][i], wl, rate)
+            out["dtana"][i] += sliding_deflection_release(
+                st.tan_alpha[i], vyw, mu * fz * P["sliding_compliance_y"][i], wl, rate)
         out["rl"][i] = P["unloaded_radius"][i] - max(pen, 0.0)
     return out
 

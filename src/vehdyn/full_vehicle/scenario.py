@@ -160,6 +160,14 @@ class ModelOptions:
         )
 
 
+#: The shortest integration step a scenario accepts [s] (1 us: far below any stable step of
+#: the model, far above the steps whose count overflows).
+MIN_STEP = 1e-6
+#: The most integration steps of one run (an hour at 0.18 ms; the packed inputs hold one value
+#: per step).
+MAX_STEPS = 20_000_000
+
+
 @dataclass(frozen=True)
 class Limits:
     """When a run leaves the model's validity and stops with :class:`vehdyn.SimulationError`.
@@ -170,7 +178,10 @@ class Limits:
     - rollover: ``|roll| > max_roll`` [rad];
     - spin-out: ``|sideslip| > max_sideslip`` [rad] while faster than ``sideslip_min_speed``
       [m/s], or ``|yaw rate| > max_yaw_rate`` [rad/s];
-    - divergence: a velocity above ``max_speed`` [m/s] or a body heave beyond 1 m; NaN.
+    - divergence: a velocity above ``max_speed`` [m/s] or a body heave beyond 1 m from the
+      road under the car; NaN;
+    - road_end: a wheel would leave the sampled road profile (its end, or the distance the
+      run was sampled for).
     """
 
     max_roll: float = math.radians(30.0)
@@ -208,9 +219,11 @@ class Scenario:
     duration : float
         Simulated time [s].
     dt : float
-        Integration step [s] (1 ms default).
+        Integration step [s] (1 ms default), in [:data:`MIN_STEP`, 0.05] and giving at most
+        :data:`MAX_STEPS` steps.
     output_interval : float
-        Interval between result rows [s], a multiple of ``dt`` (10 ms default).
+        Interval between result rows [s], a multiple of ``dt`` (10 ms default) and at most
+        ``duration``.
     integrator : str
         ``"rk4"`` or ``"semi_implicit_euler"``.
     speed : float
@@ -299,6 +312,19 @@ class Scenario:
                 "Scenario.options.brake_hold_time", self.options.brake_hold_time,
                 f"must be at least 3 integration steps ({3 * self.dt:g} s)",
             )
+        if self.dt < MIN_STEP:
+            raise ParameterError("Scenario.dt", self.dt,
+                                 f"must lie in [{MIN_STEP:g}, 0.05] s (an integration step)")
+        if self.output_interval > self.duration:
+            raise ParameterError(
+                "Scenario.output_interval", self.output_interval,
+                f"must be at most the duration ({self.duration:g} s): a run gives at least "
+                "two rows")
+        if self.duration / self.dt > MAX_STEPS:
+            raise ParameterError(
+                "Scenario.dt", self.dt,
+                f"must give at most {MAX_STEPS:.0e} steps over the duration "
+                f"({self.duration:g} s): at least {self.duration / MAX_STEPS:.3g} s")
         ratio = self.output_interval / self.dt
         if abs(ratio - round(ratio)) > 1e-6 * max(1.0, ratio) or round(ratio) < 1:
             raise ParameterError(

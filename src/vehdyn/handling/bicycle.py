@@ -52,6 +52,19 @@ _PARAMETER_UNITS = {"mass": ("kg", "1400 kg"), "yaw_inertia": ("kg*m^2", "1750 k
                     "a": ("m", "1.42 m"), "b": ("m", "1.03 m"), "cf": ("N/rad", "75 kN/rad"),
                     "cr": ("N/rad", "100 kN/rad")}
 
+#: Accepted ranges of the bicycle model's parameters (far beyond any road vehicle: a 1 kg
+#: toy to a 1000 t road train; outside them the closed forms overflow or cancel to 0).
+BICYCLE_RANGES = {"mass": (1.0, 1e6, "kg"), "yaw_inertia": (0.1, 1e9, "kg m^2"),
+                  "a": (1e-3, 100.0, "m"), "b": (1e-3, 100.0, "m"),
+                  "cf": (1.0, 1e8, "N/rad"), "cr": (1.0, 1e8, "N/rad")}
+
+#: Speeds [m/s] the linear models accept: they divide by U (below 1 mm/s the eigenvalues
+#: exceed 1e8 1/s and U^2 underflows near 1e-154 m/s); the upper end (far above any vehicle)
+#: leaves room for the closed forms' high-speed limits (K U^2 overflows near 1e154 m/s).
+SPEED_RANGE = (1e-3, 1e6)
+_SPEED_ALLOWED = (f"must be a finite speed in [{SPEED_RANGE[0]:g}, {SPEED_RANGE[1]:g}] m/s "
+                  "(the model divides by U)")
+
 
 def _speed_array(U, field="speed"):
     if isinstance(U, str):
@@ -60,8 +73,9 @@ def _speed_array(U, field="speed"):
         arr = np.asarray(U, dtype=float)
     except (TypeError, ValueError):
         raise ParameterError(field, U, "must be a speed [m/s] or an array of speeds") from None
-    if not np.all(np.isfinite(arr)) or np.any(arr <= 0.0):
-        raise ParameterError(field, U, "must be finite and > 0 [m/s] (the model divides by U)")
+    if not np.all(np.isfinite(arr)) or np.any(arr < SPEED_RANGE[0]) or np.any(
+            arr > SPEED_RANGE[1]):
+        raise ParameterError(field, U, _SPEED_ALLOWED)
     return arr
 
 
@@ -82,7 +96,10 @@ def _scalar_speed(U, field="speed"):
         from ..units import to_si
 
         U = to_si(U, "m/s", field=field)
-    return check_positive(field, U)
+    v = check_positive(field, U)
+    if not SPEED_RANGE[0] <= v <= SPEED_RANGE[1]:
+        raise ParameterError(field, U, _SPEED_ALLOWED)
+    return v
 
 
 def axle_cornering_stiffness(axle, fz_tire: float) -> float:
@@ -124,6 +141,9 @@ class Bicycle:
 
     Notes
     -----
+    Parameters outside :data:`BICYCLE_RANGES`, and speeds outside :data:`SPEED_RANGE`, raise
+    :class:`vehdyn.ParameterError`.
+
     ME 513, Bicycle Model: ``m (v' + U r) = Fyf + Fyr``, ``J r' = a Fyf - b Fyr`` with
     ``alpha_f = (v + a r)/U - delta_f`` and ``alpha_r = (v - b r)/U - delta_r``.
     """
@@ -157,6 +177,9 @@ class Bicycle:
                     allowed += (" (vehdyn uses positive cornering stiffness; for the slides' "
                                 "negative SAE values use Bicycle.from_sae)")
                 raise ParameterError(f"Bicycle.{f}", v, allowed)
+            lo, hi, unit = BICYCLE_RANGES[f]
+            if not lo <= fv <= hi:  # beyond these the closed forms lose every digit
+                raise ParameterError(f"Bicycle.{f}", v, f"must lie in [{lo:g}, {hi:g}] {unit}")
             object.__setattr__(self, f, fv)
         if self.speed is not None:
             object.__setattr__(self, "speed", _scalar_speed(self.speed, "Bicycle.speed"))

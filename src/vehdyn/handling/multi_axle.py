@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ParameterError, check_finite
-from .bicycle import Bicycle, _scalar_speed, _speed_array
+from .bicycle import BICYCLE_RANGES, Bicycle, _scalar_speed, _speed_array
 
 __all__ = [
     "AxleGroup",
@@ -56,6 +56,8 @@ class AxleGroup:
     name: str = "axle"
 
     def __post_init__(self) -> None:
+        if not isinstance(self.name, str):
+            raise ParameterError("AxleGroup.name", self.name, "must be a string")
         from ..units import to_si_checked
 
         object.__setattr__(self, "x", to_si_checked(self.x, "m", field=f"AxleGroup[{self.name}].x",
@@ -64,8 +66,16 @@ class AxleGroup:
             self.cornering_stiffness, "N/rad",
             field=f"AxleGroup[{self.name}].cornering_stiffness", example="150 kN/rad",
             positive=True))
+        _in_range(f"AxleGroup[{self.name}].x", abs(self.x), 0.0, 100.0, "m (|x|)")
+        _in_range(f"AxleGroup[{self.name}].cornering_stiffness", self.cornering_stiffness,
+                  *BICYCLE_RANGES["cf"][:2], "N/rad")
         object.__setattr__(self, "steer_ratio", check_finite(
             f"AxleGroup[{self.name}].steer_ratio", self.steer_ratio))
+
+
+def _in_range(field, v, lo, hi, unit):
+    if not lo <= v <= hi:
+        raise ParameterError(field, v, f"must lie in [{lo:g}, {hi:g}] {unit}")
 
 
 @dataclass(frozen=True)
@@ -95,6 +105,9 @@ class MultiAxle:
         object.__setattr__(self, "yaw_inertia", to_si_checked(
             self.yaw_inertia, "kg*m^2", field="MultiAxle.yaw_inertia", example="40000 kg m^2",
             positive=True))
+        for f in ("mass", "yaw_inertia"):  # the bicycle model's ranges (closed forms' digits)
+            lo, hi, unit = BICYCLE_RANGES[f]
+            _in_range(f"MultiAxle.{f}", getattr(self, f), lo, hi, unit)
         if isinstance(self.axles, (str, bytes)) or not hasattr(self.axles, "__iter__"):
             raise ParameterError("MultiAxle.axles", self.axles,
                                  "must be a sequence of >= 2 AxleGroup items")
@@ -296,7 +309,7 @@ def load_multi_axle(name_or_path) -> MultiAxle:
     src = str(p)
     try:
         data = tomllib.loads(p.read_text())
-    except tomllib.TOMLDecodeError as exc:
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise ParameterError("toml", str(exc), "must be valid TOML", source=src) from None
 
     def q(d, key, unit, where):

@@ -158,7 +158,7 @@ def _parse_vehicle_file(p: Path) -> Vehicle:
     try:
         with open(p, "rb") as fh:
             data = tomllib.load(fh)
-    except tomllib.TOMLDecodeError as exc:
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:  # TOML is UTF-8
         raise ParameterError("toml", str(p), f"is not valid TOML ({exc})", source=str(p)) from None
     for axle in ("front", "rear"):
         tire = data.get(axle, {}).get("tire", {}) if isinstance(data.get(axle), dict) else {}

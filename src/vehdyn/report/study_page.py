@@ -23,6 +23,7 @@ from ..control.kernels import MEASUREMENTS
 from ..conventions import GRAVITY
 from ..errors import ParameterError
 from ..handling import Bicycle
+from ..io import atomic_path, folder_lock, write_text
 from ..study.metrics import METRIC_DESCRIPTIONS
 
 __all__ = ["write_study_report", "render_study_html", "render_results_markdown",
@@ -408,22 +409,28 @@ def write_study_report(sr, out_dir, dpi: int = 80, note: str = "", animate=None)
     top-view GIF (``animation.gif``, 8 frames per simulated second) on the page, or None.
     Returns the path of ``index.html``.
     """
-    from ..plots.study import plot_improvement, save_case_plots, save_fixed_layout
-
     _check_result(sr)
     if isinstance(dpi, bool) or not isinstance(dpi, int) or not 20 <= dpi <= 600:
         raise ParameterError("dpi", dpi, "an integer in [20, 600]")
     if animate is not None and not any(animate is r for r in sr.runs):
         raise ParameterError("animate", type(animate).__name__, "None or one of sr.runs")
     out = output_folder(out_dir)
-    sr.summary.to_csv(out / "summary.csv", index=False)
-    sr.improvement.to_csv(out / "improvement.csv", index=False)
-    (out / "summary_units.json").write_text(json.dumps(
+    with folder_lock(out):  # vehdyn.io: one run's files at a time, each written atomically
+        return _write_report(sr, out, dpi, note, animate)
+
+
+def _write_report(sr, out: Path, dpi: int, note: str, animate) -> Path:
+    from ..plots.study import plot_improvement, save_case_plots, save_fixed_layout
+
+    for name, table in (("summary.csv", sr.summary), ("improvement.csv", sr.improvement)):
+        with atomic_path(out / name) as tmp:
+            table.to_csv(tmp, index=False)
+    write_text(out / "summary_units.json", json.dumps(
         {"units": sr.units, "descriptions": METRIC_DESCRIPTIONS}, indent=1))
     desc = sr.study.describe()
     desc["source"] = _source_name(desc.get("source"))
-    (out / "study.json").write_text(json.dumps(desc, indent=1, default=str))
-    (out / "results.md").write_text(render_results_markdown(sr))
+    write_text(out / "study.json", json.dumps(desc, indent=1, default=str))
+    write_text(out / "results.md", render_results_markdown(sr))
     figures = {}
     for case in sr.study.cases:
         runs = sr.runs_of(case.name)
@@ -437,7 +444,7 @@ def write_study_report(sr, out_dir, dpi: int = 80, note: str = "", animate=None)
     if animate is not None:
         figures["_animation"] = _write_animation(sr.study, animate, out)
     page = out / "index.html"
-    page.write_text(render_study_html(sr, figures, {"note": note}))
+    write_text(page, render_study_html(sr, figures, {"note": note}))
     return page
 
 

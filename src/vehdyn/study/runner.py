@@ -56,6 +56,7 @@ class StudyResult:
     summary: object
     improvement: object
     wall_time: float
+    interrupted: bool = False  # Ctrl-C stopped the study: ``runs`` holds the finished ones
 
     def runs_of(self, case_name: str) -> list:
         """The runs of one case (one per steering system)."""
@@ -158,6 +159,10 @@ def run_study(study, simulator=None, progress=None) -> StudyResult:
     is kept with its partial result; its ``status`` says why and when; a run that spun out or
     lifted a wheel without being stopped says so too (:func:`vehdyn.study.metrics.
     validity_status`); ``ok`` otherwise.
+
+    A :class:`KeyboardInterrupt` (Ctrl-C) stops the study after the run under way: the
+    result holds the runs that finished and ``interrupted`` is True; with no finished run the
+    interrupt propagates.
     """
     import pandas as pd
 
@@ -174,29 +179,39 @@ def run_study(study, simulator=None, progress=None) -> StudyResult:
     t0 = _time.perf_counter()
     runs = []
     total = len(study.cases) * len(study.steering)
-    for case in study.cases:
-        for steering in study.steering:
-            system = study.system(case, steering)
-            t1 = _time.perf_counter()
-            status = "ok"
-            try:
-                res = simulator(study, case, system)
-            except SimulationError as exc:
-                # the model left its validity (spin-out, rollover...): keep the partial run
-                if exc.result is None or len(exc.result) < 2:
-                    raise
-                res = exc.result
-                status = f"stopped: {exc.reason} at {exc.time:.2f} s"
-            if status == "ok":
-                status = validity_status(res)
-            run = evaluate_run(study, case, system, res, _time.perf_counter() - t1)
-            run.metrics["status"] = status
-            runs.append(run)
-            if progress is not None:
-                progress(len(runs), total, f"{case.name} / {steering}")
+    interrupted = False
+    try:
+        for case in study.cases:
+            for steering in study.steering:
+                runs.append(_run_one(study, case, steering, simulator))
+                if progress is not None:
+                    progress(len(runs), total, f"{case.name} / {steering}")
+    except KeyboardInterrupt:
+        if not runs:
+            raise
+        interrupted = True  # keep what finished (the run under way is dropped whole)
     rows = [{"case": r.case.name, "steering": r.steering, "adhesion_input": r.adhesion_input,
              **r.metrics} for r in runs]
     summary = pd.DataFrame(rows)
     return StudyResult(study=study, runs=runs, summary=summary,
                        improvement=improvement_table(summary),
-                       wall_time=_time.perf_counter() - t0)
+                       wall_time=_time.perf_counter() - t0, interrupted=interrupted)
+
+
+def _run_one(study, case, steering, simulator) -> RunOutcome:
+    system = study.system(case, steering)
+    t1 = _time.perf_counter()
+    status = "ok"
+    try:
+        res = simulator(study, case, system)
+    except SimulationError as exc:
+        # the model left its validity (spin-out, rollover...): keep the partial run
+        if exc.result is None or len(exc.result) < 2:
+            raise
+        res = exc.result
+        status = f"stopped: {exc.reason} at {exc.time:.2f} s"
+    if status == "ok":
+        status = validity_status(res)
+    run = evaluate_run(study, case, system, res, _time.perf_counter() - t1)
+    run.metrics["status"] = status
+    return run
