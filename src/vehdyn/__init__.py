@@ -13,7 +13,7 @@ from typing import Any
 from . import conventions, units
 from .errors import ParameterError, PlausibilityWarning, SimulationError
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 _SUBMODULES = {
     "tires",
