@@ -191,3 +191,10 @@ def test_vehicle_mass_that_overflows_its_weight():
         CAR.replace(mass=1.265981080888955e308)  # was: NaN in the derived figures
     with pytest.raises(ParameterError, match=r"Vehicle\.front\.spring_stiffness"):
         CAR.replace(front=CAR.front.replace(spring_stiffness=1e300))
+
+
+@pytest.mark.parametrize("name", ["steering", "drive_torque", "brake_torque"])
+def test_scenario_input_that_is_nan(name):
+    """The second large run: ``Scenario(steering=nan)`` was accepted (NaN in the result)."""
+    with pytest.raises(ParameterError, match=rf"Scenario\.{name}.*finite"):
+        Scenario(**{name: float("nan")})

@@ -433,4 +433,7 @@ BUGS: list[tuple[str, str, str, str]] = [
     ("`Scenario(duration=0.5, output_interval=1e300)`", "OverflowError/TypingError in "
      "simulate; 0.5 s with output_interval 1 s: a 1-row result", "full_vehicle: "
      "`output_interval <= duration`", R + "test_scenario_output_interval_longer_than_the_run"),
+    ("`Scenario(steering=nan)` (the second large run)", "NaN in the result",
+     "full_vehicle: scripted inputs given as numbers must be finite",
+     R + "test_scenario_input_that_is_nan"),
 ]

@@ -332,9 +332,12 @@ class Scenario:
                 f"must be a positive multiple of dt ({self.dt:g} s)",
             )
         for name in ("steering", "drive_torque", "brake_torque"):
-            if not _is_input(getattr(self, name)):
-                raise ParameterError(f"Scenario.{name}", getattr(self, name),
+            u = getattr(self, name)
+            if not _is_input(u):
+                raise ParameterError(f"Scenario.{name}", u,
                                      "must be a TimeInput (callable of time), a number or None")
+            if isinstance(u, (int, float)) and not math.isfinite(u):
+                raise ParameterError(f"Scenario.{name}", u, "must be a finite number")
         if self.wind is not None and not isinstance(self.wind, Wind):
             raise ParameterError("Scenario.wind", self.wind, "must be a Wind or None")
         if self.road is not None and not hasattr(self.road, "sample"):
