@@ -420,8 +420,6 @@ def write_study_report(sr, out_dir, dpi: int = 80, note: str = "", animate=None)
 
 
 def _write_report(sr, out: Path, dpi: int, note: str, animate) -> Path:
-    from ..plots.study import plot_improvement, save_case_plots, save_fixed_layout
-
     for name, table in (("summary.csv", sr.summary), ("improvement.csv", sr.improvement)):
         with atomic_path(out / name) as tmp:
             table.to_csv(tmp, index=False)
@@ -431,21 +429,76 @@ def _write_report(sr, out: Path, dpi: int, note: str, animate) -> Path:
     desc["source"] = _source_name(desc.get("source"))
     write_text(out / "study.json", json.dumps(desc, indent=1, default=str))
     write_text(out / "results.md", render_results_markdown(sr))
-    figures = {}
-    for case in sr.study.cases:
-        runs = sr.runs_of(case.name)
-        if runs:
-            paths = save_case_plots(runs, out, dpi=dpi)
-            figures[case.name] = [p.name for p in paths]
-    if len(sr.improvement):
-        p = save_fixed_layout(plot_improvement(sr.improvement), out / "improvement.png",
-                              {"left": 0.08, "right": 0.99, "bottom": 0.3, "top": 0.95}, dpi=dpi)
-        figures["_overview"] = [p.name]
-    if animate is not None:
-        figures["_animation"] = _write_animation(sr.study, animate, out)
+    figures = _render_figures(sr, out, dpi, animate)
     page = out / "index.html"
     write_text(page, render_study_html(sr, figures, {"note": note}))
     return page
+
+
+# The figures of a report, rendered in worker processes where the machine has more than one
+# core (matplotlib draws on one core; 21 figures took 6 s of a 11 s warm `vehdyn run`). The
+# workers are forked after the runs, so they read the result from memory; each writes its
+# files atomically (vehdyn.io) and ignores Ctrl-C, which the parent handles.
+_JOB: tuple | None = None
+
+
+def _figure_tasks(sr, animate) -> list[tuple]:
+    tasks = [("case", c.name) for c in sr.study.cases if sr.runs_of(c.name)]
+    if animate is not None:  # the slowest task first
+        tasks.insert(0, ("animation", next(i for i, r in enumerate(sr.runs) if r is animate)))
+    if len(sr.improvement):
+        tasks.append(("improvement", None))
+    return tasks
+
+
+def _figure_task(task) -> tuple:
+    from ..plots.study import plot_improvement, save_case_plots, save_fixed_layout
+
+    sr, out, dpi = _JOB
+    kind, arg = task
+    if kind == "case":
+        return kind, arg, [p.name for p in save_case_plots(sr.runs_of(arg), out, dpi=dpi)]
+    if kind == "improvement":
+        p = save_fixed_layout(plot_improvement(sr.improvement), out / "improvement.png",
+                              {"left": 0.08, "right": 0.99, "bottom": 0.3, "top": 0.95}, dpi=dpi)
+        return kind, arg, [p.name]
+    return kind, arg, _write_animation(sr.study, sr.runs[arg], out)
+
+
+def _worker_init() -> None:
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _render_figures(sr, out: Path, dpi: int, animate) -> dict:
+    """``{case name: [file names], "_overview": [...], "_animation": (file, caption)}``."""
+    import multiprocessing as mp
+    import os
+
+    global _JOB
+    tasks = _figure_tasks(sr, animate)
+    workers = min(len(tasks), len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
+                  else (os.cpu_count() or 1))
+    _JOB = (sr, out, dpi)
+    try:
+        if workers > 1 and "fork" in mp.get_all_start_methods():
+            from concurrent.futures import ProcessPoolExecutor
+
+            with ProcessPoolExecutor(workers, mp_context=mp.get_context("fork"),
+                                     initializer=_worker_init) as pool:
+                done = list(pool.map(_figure_task, tasks))
+        else:
+            done = [_figure_task(t) for t in tasks]
+    finally:
+        _JOB = None
+    figures = {}
+    for kind, arg, names in done:
+        key = {"case": arg, "improvement": "_overview", "animation": "_animation"}[kind]
+        figures[key] = tuple(names) if kind == "animation" else names
+    # the page lists the cases in the study's order
+    order = [c.name for c in sr.study.cases] + ["_overview", "_animation"]
+    return {k: figures[k] for k in order if k in figures}
 
 
 def _write_animation(study, run, out: Path) -> tuple[str, str]:
