@@ -22,26 +22,57 @@ axles, the drive force. Aligning moments are left out (as in the slides' models)
 Vertical loads: the static loads, then after every step the quasi-static pitch balance of
 :func:`vehdyn.articulated.loads.pitch_loads` with the longitudinal accelerations of the units and
 the longitudinal hitch forces of that step (used over the next step: a lag of one step).
+
+Two compiled loops assemble the same right-hand side (:func:`_rhs`, one call site for the four
+RK4 stages; every array it reads or writes a view of the call's arguments without a reference
+count), chosen by the tire family of the axles (:func:`tire_family`):
+
+- ``FAMILY_PLAIN``: every axle on a small model (linear, Dugoff, brush; registry flag
+  ``inline4``), the model's kernel inlined and entered with ``tan(alpha) = v_y/|v_x|`` where it
+  has that entry (the slip angle itself only for the recorded outputs), fast-math
+  :data:`FAST` (no reassociation: the same bits on every run);
+- ``FAMILY_GENERIC``: any registered model through
+  :func:`vehdyn.tires.kernels.tire_forces_kernel` (exact kernels, strict IEEE arithmetic). It is
+  the reference of the plain loop: ``tests/test_articulated_kernel.py`` holds the two equal to
+  round-off on every shipped combination.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.core.errors import TypingError
+from numba.extending import overload
 
 from .._jitcache import invalidate_stale as _invalidate_stale
 from .._polymath import fast_atan2, fast_sincos
-from ..tires.kernels import tire_forces_kernel
+from ..tires.kernels import _INLINE4, _resolve, _zero_or_nan, tire_forces_kernel
+from ..tires.simd import contiguous_view
 from .loads import pitch_loads
 
-__all__ = ["run_train", "pack_parameters", "OK", "STOPPED", "ARTICULATION", "NOT_FINITE",
-           "N_AUX_AXLE"]
+__all__ = ["run_train", "pack_parameters", "tire_family", "axle_forces", "slip_angle",
+           "tan_slip_angle", "work_size", "OK", "STOPPED", "ARTICULATION", "NOT_FINITE",
+           "N_AUX_AXLE", "FAMILY_GENERIC", "FAMILY_PLAIN", "FAST"]
 
 # the loop embeds the tire kernels, the polynomial functions and the load balance
 _invalidate_stale("articulated", ["tires/*.py", "_polymath.py", "articulated/kernel.py",
                                   "articulated/loads.py"], ["articulated/kernel.py"])
 
 OK, STOPPED, ARTICULATION, NOT_FINITE = 0, 1, 2, 3
+
+#: Tire family of the compiled loop: any registered models, through the registry's dispatch
+#: (exact kernels, strict IEEE arithmetic; the reference of the fast loop).
+FAMILY_GENERIC = 0
+#: Small models (registry flag ``inline4``: linear, Dugoff, brush) on every axle, inlined.
+FAMILY_PLAIN = 1
+_PLAIN_CODES = frozenset(e.code for e in _INLINE4)
+#: fast-math flags of the plain loop, as the full vehicle's: FMA contraction, reciprocals, no
+#: signed zeros; no reassociation (the same bits wherever the loop is compiled) and no
+#: "nnan"/"ninf" (a NaN or an infinity stays detectable).
+FAST = {"contract", "arcp", "nsz"}
+_NAN = math.nan
 #: Recorded quantities per axle: slip angle, Fx, Fy (wheel frame), vertical load.
 N_AUX_AXLE = 4
 
@@ -67,7 +98,7 @@ def pack_parameters(scalars, up, G, S, P, Pm):
     return np.concatenate([head, up.ravel(), G.ravel(), S.ravel(), P.ravel(), Pm.ravel()])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy", inline="always")
 def _solve_flat(wk, om, oq, n):
     """Solve ``M x = q`` in place for the SPD matrix ``M`` stored row-major at ``wk[om:]`` and
     ``q`` at ``wk[oq:]`` (no pivoting); q <- x."""
@@ -83,6 +114,27 @@ def _solve_flat(wk, om, oq, n):
         for j in range(i + 1, n):
             s -= wk[om + i * n + j] * wk[oq + j]
         wk[oq + i] = s / wk[om + i * n + i]
+
+
+# -- the axle's slip angle and tire forces ----------------------------------------------------
+@njit(error_model="numpy", inline="always")
+def slip_angle(vyw, vxw):
+    """The axle's slip angle ``alpha = atan2(v_y, |v_x|)`` [rad] (ISO-W) from its velocity in
+    the wheel frame."""
+    return fast_atan2(vyw, abs(vxw))
+
+
+@njit(error_model="numpy", inline="always")
+def tan_slip_angle(vyw, vxw):
+    """``tan(alpha) = v_y / |v_x|`` of :func:`slip_angle` (the entry of the models that use
+    only ``tan(alpha)``): ``+-inf`` at ``v_x = 0`` (the kernels clamp it to ``tan(pi/2)``, the
+    value of ``tan(slip_angle)``), 0 for a wheel at rest."""
+    b = abs(vxw)
+    if b > 0.0:
+        return vyw / b
+    if vyw == 0.0:
+        return 0.0
+    return math.copysign(math.inf, vyw)
 
 
 @njit(cache=True, error_model="numpy", forceinline=True)
@@ -105,10 +157,97 @@ def _tire(code, p, fz, alpha, kappa, vx, mu):
     return tire_forces_kernel(code, p, fz, alpha, kappa, 0.0, vx, mu)
 
 
-@njit(cache=True, error_model="numpy", forceinline=True)
-def _rhs(y, delta, kap, kcol, fd_ol, uref, loads, par, axt, tp2, wk, dy, rec, aux, acc):
+@njit(error_model="numpy", inline="always")
+def _generic_axle(code, p, fz, vxw, vyw, kappa, mu, want_alpha):
+    alpha = slip_angle(vyw, vxw)
+    fx, fy, _ = _tire(code, p, fz, alpha, kappa, vxw, mu)
+    return alpha, fx, fy
+
+
+def _plain_link(code, kern, tan_entry, rest):
+    if tan_entry:
+        @njit(inline="always")
+        def _link(c, p, fz, vxw, vyw, kappa, mu, want_alpha):
+            if c == code:
+                alpha = slip_angle(vyw, vxw) if want_alpha else 0.0
+                if not fz > 0.0:
+                    fx, fy, _ = _zero_or_nan(fz)
+                else:
+                    fx, fy, _ = kern(p, fz, tan_slip_angle(vyw, vxw), kappa, 0.0, vxw, mu)
+                return alpha, fx, fy
+            return rest(c, p, fz, vxw, vyw, kappa, mu, want_alpha)
+        return _link
+
+    @njit(inline="always")
+    def _link_alpha(c, p, fz, vxw, vyw, kappa, mu, want_alpha):
+        if c == code:
+            alpha = slip_angle(vyw, vxw)
+            if not fz > 0.0:
+                fx, fy, _ = _zero_or_nan(fz)
+            else:
+                fx, fy, _ = kern(p, fz, alpha, kappa, 0.0, vxw, mu)
+            return alpha, fx, fy
+        return rest(c, p, fz, vxw, vyw, kappa, mu, want_alpha)
+    return _link_alpha
+
+
+def _plain_chain(entries):
+    """The small models (registry flag ``inline4``) chosen by the axle's run-time code, each
+    kernel inlined (a chain of closures); NaN forces for a code outside the family (never
+    packed so: :func:`tire_family`)."""
+    if not entries:
+        @njit(inline="always")
+        def _none(c, p, fz, vxw, vyw, kappa, mu, want_alpha):
+            return _NAN, _NAN, _NAN
+        return _none
+    e, rest = entries[0], _plain_chain(entries[1:])
+    tan = _resolve(e, "kernel_tan")
+    if tan is not None:
+        return _plain_link(e.code, tan, True, rest)
+    return _plain_link(e.code, _resolve(e, "kernel"), False, rest)
+
+
+_PLAIN_AXLE = _plain_chain(_INLINE4)
+
+
+def tire_family(codes) -> int:
+    """The compiled loop for the axles' tire-model codes: :data:`FAMILY_PLAIN` when every axle
+    carries a small model (registry flag ``inline4``: linear, Dugoff, brush), else
+    :data:`FAMILY_GENERIC`."""
+    return FAMILY_PLAIN if all(int(c) in _PLAIN_CODES for c in codes) else FAMILY_GENERIC
+
+
+def axle_forces(family, code, p, fz, vxw, vyw, kappa, mu, want_alpha):
+    """``(alpha, fx, fy)`` of an axle's tire: the slip angle (:func:`slip_angle`; in the plain
+    family only where ``want_alpha``, else 0) and the wheel-frame forces of model ``code`` with
+    params ``p`` at load ``fz``, longitudinal slip ``kappa``, forward speed ``vxw`` and road
+    friction factor ``mu``. Compiled code is chosen by the literal ``family``."""
+    return _generic_axle(code, p, fz, vxw, vyw, kappa, mu, want_alpha)
+
+
+@overload(axle_forces, inline="always")
+def _axle_forces_overload(family, code, p, fz, vxw, vyw, kappa, mu, want_alpha):
+    if not isinstance(family, types.IntegerLiteral):
+        raise TypingError("axle_forces: the tire family must be a compile-time literal")
+    if family.literal_value == FAMILY_PLAIN:
+        def impl(family, code, p, fz, vxw, vyw, kappa, mu, want_alpha):
+            return _PLAIN_AXLE(code, p, fz, vxw, vyw, kappa, mu, want_alpha)
+        return impl
+
+    def impl(family, code, p, fz, vxw, vyw, kappa, mu, want_alpha):
+        return _generic_axle(code, p, fz, vxw, vyw, kappa, mu, want_alpha)
+    return impl
+
+
+# -- right-hand side -------------------------------------------------------------------------
+@njit(error_model="numpy", inline="always")
+def _rhs(fam, y, delta, kap, kcol, ncol, fd_ol, uref, loads, par, axt, tp, tpw, na, wk, dy,
+         rec, aux, acc):
+    """Derivatives ``dy`` of the state ``y`` (every array a flat view: ``axt`` row-major with
+    :data:`_NACOL` columns, ``kap`` the slips row-major with ``ncol`` columns, ``tp`` the tire
+    params with ``tpw`` per axle); with ``rec`` the recorded quantities in ``aux`` and the CG
+    accelerations in ``acc``."""
     n = int(par[_N])
-    na = axt.shape[0]
     oU = _HEAD
     oG = oU + _NUCOL * n
     oS = oG + n * n
@@ -146,7 +285,8 @@ def _rhs(y, delta, kap, kcol, fd_ol, uref, loads, par, axt, tp2, wk, dy, rec, au
         fd += mt * (par[_KP] * e + par[_KI] * y[2 * n + 4])
     sd, cd = fast_sincos(delta)
     for j in range(na):
-        i = int(axt[j, _AU])
+        oa = j * _NACOL
+        i = int(axt[oa + _AU])
         cbi = wk[ocb + i]
         sbi = wk[osb + i]
         # CG velocity of unit i in frame 1, then the axle point
@@ -156,13 +296,13 @@ def _rhs(y, delta, kap, kcol, fd_ol, uref, loads, par, axt, tp2, wk, dy, rec, au
             gk = par[oG + i * n + k] * y[2 + k]
             vx1 -= gk * wk[osb + k]
             vy1 += gk * wk[ocb + k]
-        xj = axt[j, _AX]
+        xj = axt[oa + _AX]
         xr = xj * y[2 + i]
         vx1 -= xr * sbi
         vy1 += xr * cbi
         vx = vx1 * cbi + vy1 * sbi
         vy = -vx1 * sbi + vy1 * cbi
-        s = axt[j, _AS]
+        s = axt[oa + _AS]
         if s == 0.0:
             sj = 0.0
             cj = 1.0
@@ -173,11 +313,12 @@ def _rhs(y, delta, kap, kcol, fd_ol, uref, loads, par, axt, tp2, wk, dy, rec, au
             sj, cj = fast_sincos(s * delta)
         vxw = vx * cj + vy * sj
         vyw = -vx * sj + vy * cj
-        alpha = fast_atan2(vyw, abs(vxw))
-        nt = axt[j, _ANT]
+        nt = axt[oa + _ANT]
         fz = loads[j] / nt
-        fx, fy, _ = _tire(int(axt[j, _ACODE]), tp2[j], fz, alpha, kap[j, kcol], vxw, par[_MU])
-        fx = fx * nt + axt[j, _ADRIVE] * fd
+        alpha, fx, fy = axle_forces(fam, int(axt[oa + _ACODE]),
+                                    contiguous_view(tp, j * tpw, tpw), fz, vxw, vyw,
+                                    kap[j * ncol + kcol], par[_MU], rec)
+        fx = fx * nt + axt[oa + _ADRIVE] * fd
         fy = fy * nt
         fxu = fx * cj - fy * sj
         fyu = fx * sj + fy * cj
@@ -266,41 +407,46 @@ def _rhs(y, delta, kap, kcol, fd_ol, uref, loads, par, axt, tp2, wk, dy, rec, au
         aux[N_AUX_AXLE * na + 1] = delta
 
 
-@njit(cache=True, error_model="numpy", forceinline=True)
-def _update_loads(ucol, par, acc, wk, axt, loads, lw, NF, NR, Z):
+@njit(error_model="numpy", inline="always")
+def _update_loads(n, ucol, par, acc, wk, axt, na, loads, lw, NF, NR, Z):
     """Quasi-static axle loads from this step's accelerations and hitch forces (in place).
 
-    ``lw`` work rows: hx, hy (n + 1), axl, ayl, Xf, Xr (n); ``acc`` is overwritten with the
-    longitudinal and lateral accelerations of every CG in its unit's axes.
+    Flat views: ``ucol`` the unit columns (9 rows of n), ``lw`` work rows of ``n + 1``: hx, hy
+    (n + 1), axl, ayl, Xf, Xr (n); ``acc`` is overwritten with the longitudinal and lateral
+    accelerations of every CG in its unit's axes.
     """
-    n = ucol.shape[1]
     ocb = 0
     osb = n
     ofx = 2 * n
     ofy = 3 * n
+    w = n + 1
     hxn = 0.0
     hyn = 0.0
     for i in range(n - 1, -1, -1):
-        m = ucol[_UM, i]
+        m = ucol[_UM * n + i]
         # force on the sub-train i.. through the hitch ahead of unit i (frame 1)
         hxn += m * acc[2 * i] - wk[ofx + i]
         hyn += m * acc[2 * i + 1] - wk[ofy + i]
-        lw[0, i] = hxn
-        lw[1, i] = hyn
+        lw[i] = hxn
+        lw[w + i] = hyn
     for i in range(n):
         c = wk[ocb + i]
         s = wk[osb + i]
-        lw[2, i] = acc[2 * i] * c + acc[2 * i + 1] * s
-        lw[3, i] = -acc[2 * i] * s + acc[2 * i + 1] * c
-        lw[4, i] = lw[0, i] * c + lw[1, i] * s if i > 0 else 0.0
-        lw[5, i] = -(lw[0, i + 1] * c + lw[1, i + 1] * s) if i < n - 1 else 0.0
-    pitch_loads(ucol[_UM], ucol[_UH], ucol[_UC], ucol[_UE], ucol[_UHF], ucol[_UHR], par[_XF],
-                ucol[_UXR], lw[2], lw[4], lw[5], par[_GRAV], NF, NR, Z)
+        lw[2 * w + i] = acc[2 * i] * c + acc[2 * i + 1] * s
+        lw[3 * w + i] = -acc[2 * i] * s + acc[2 * i + 1] * c
+        lw[4 * w + i] = lw[i] * c + lw[w + i] * s if i > 0 else 0.0
+        lw[5 * w + i] = -(lw[i + 1] * c + lw[w + i + 1] * s) if i < n - 1 else 0.0
+    pitch_loads(contiguous_view(ucol, _UM * n, n), contiguous_view(ucol, _UH * n, n),
+                contiguous_view(ucol, _UC * n, n), contiguous_view(ucol, _UE * n, n),
+                contiguous_view(ucol, _UHF * n, n), contiguous_view(ucol, _UHR * n, n),
+                par[_XF], contiguous_view(ucol, _UXR * n, n), contiguous_view(lw, 2 * w, n),
+                contiguous_view(lw, 4 * w, n), contiguous_view(lw, 5 * w, n), par[_GRAV], NF,
+                NR, Z)
     for i in range(n):
-        acc[2 * i] = lw[2, i]
-        acc[2 * i + 1] = lw[3, i]
-    for j in range(loads.shape[0]):
-        g = int(axt[j, _AGROUP])
+        acc[2 * i] = lw[2 * w + i]
+        acc[2 * i + 1] = lw[3 * w + i]
+    for j in range(na):
+        g = int(axt[j * _NACOL + _AGROUP])
         if g < 0:  # the first unit's front group; -count
             val = NF[0] / (-g)
         else:
@@ -308,35 +454,66 @@ def _update_loads(ucol, par, acc, wk, axt, loads, lw, NF, NR, Z):
         loads[j] = val if val > 0.0 else 0.0
 
 
-@njit(cache=True, error_model="numpy")
-def run_train(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, axt, tp2):
-    """RK4 over ``nsteps`` steps of ``dt``; inputs on the half-step grid (length 2 nsteps + 1).
+def work_size(n_states, n_units, n_axles) -> int:
+    """Length of the work buffer of :func:`run_train`."""
+    n = n_units
+    return (6 * n_states + 6 * n + n * n + N_AUX_AXLE * n_axles + 2 + 2 * n + n_axles
+            + 6 * (n + 1) + 1 + 2 * n)
 
-    Returns ``(Y, AUX, ACC, status, last, which)``: states and recorded quantities at every step
-    (rows ``0 .. last``), the status code, the last row and the articulation index that
-    passed the limit (status ARTICULATION).
-    """
-    n = ucol.shape[1]
-    na = axt.shape[0]
+
+@njit(error_model="numpy", inline="always")
+def _view(a):
+    """The whole of a C-contiguous array as a flat view without a reference count (valid while
+    ``a`` lives: the arguments of the compiled call)."""
+    return contiguous_view(a.reshape(a.size), 0, a.size)
+
+
+@njit(error_model="numpy", inline="always")
+def _run(fam, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par_a, ucol_a, axt_a,
+         tp2_a, Y, AUX, ACC, buf):
+    """The RK4 step loop (see :func:`run_train`): every array read or written at every step is
+    a view of an argument without a reference count; one call site of the right-hand side for
+    the four stages."""
+    n = ucol_a.shape[1]
+    na = axt_a.shape[0]
     ns = y0.shape[0]
     naux = N_AUX_AXLE * na + 2
-    Y = np.empty((nsteps + 1, ns))
-    AUX = np.empty((nsteps + 1, naux))
-    ACC = np.empty((nsteps + 1, 2 * n))
-    wk = np.empty(6 * n + n * n)
-    k1 = np.empty(ns)
-    k2 = np.empty(ns)
-    k3 = np.empty(ns)
-    k4 = np.empty(ns)
-    yt = np.empty(ns)
-    aux = np.empty(naux)
-    acc = np.empty(2 * n)
-    loads = loads0.copy()
-    lw = np.zeros((6, n + 1))
-    NF = np.empty(1)
-    NR = np.empty(n)
-    Z = np.empty(n)
-    y = y0.copy()
+    ncol = kap_h.shape[1]
+    tpw = tp2_a.shape[1]
+    par = _view(par_a)
+    ucol = _view(ucol_a)
+    axt = _view(axt_a)
+    tp = _view(tp2_a)
+    kap = _view(kap_h)
+    # work buffer: y, yt, k1..k4, wk, aux, acc, loads, lw, NF, NR, Z
+    o = 0
+    y = contiguous_view(buf, o, ns)
+    o += ns
+    yt = contiguous_view(buf, o, ns)
+    o += ns
+    ks = contiguous_view(buf, o, 4 * ns)
+    o += 4 * ns
+    wk = contiguous_view(buf, o, 6 * n + n * n)
+    o += 6 * n + n * n
+    aux = contiguous_view(buf, o, naux)
+    o += naux
+    acc = contiguous_view(buf, o, 2 * n)
+    o += 2 * n
+    loads = contiguous_view(buf, o, na)
+    o += na
+    lw = contiguous_view(buf, o, 6 * (n + 1))
+    o += 6 * (n + 1)
+    NF = contiguous_view(buf, o, 1)
+    o += 1
+    NR = contiguous_view(buf, o, n)
+    o += n
+    Z = contiguous_view(buf, o, n)
+    for j in range(buf.shape[0]):
+        buf[j] = 0.0
+    for j in range(ns):
+        y[j] = y0[j]
+    for j in range(na):
+        loads[j] = loads0[j]
     status = OK
     last = nsteps
     which = -1
@@ -346,34 +523,37 @@ def run_train(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, a
     k = 0
     while True:
         i0 = 2 * k
-        _rhs(y, delta_h[i0], kap_h, i0, fd_h[i0], uref_h[i0], loads, par, axt, tp2, wk, k1,
-             True, aux, acc)
-        for j in range(ns):
-            Y[k, j] = y[j]
-        for j in range(naux):
-            AUX[k, j] = aux[j]
-        _update_loads(ucol, par, acc, wk, axt, loads, lw, NF, NR, Z)
-        for j in range(2 * n):
-            ACC[k, j] = acc[j]
-        if k == nsteps or status != OK:
+        stop = False
+        for stage in range(4):
+            # one call site for the stages (t, t + h/2, t + h/2, t + h): _rhs is inlined once
+            if stage == 0:
+                src = y
+                ih = i0
+            else:
+                h = dt if stage == 3 else h2
+                ih = i0 + 2 if stage == 3 else i0 + 1
+                ko = (stage - 1) * ns
+                for j in range(ns):
+                    yt[j] = y[j] + h * ks[ko + j]
+                src = yt
+            _rhs(fam, src, delta_h[ih], kap, ih, ncol, fd_h[ih], uref_h[ih], loads, par, axt,
+                 tp, tpw, na, wk, contiguous_view(ks, stage * ns, ns), stage == 0, aux, acc)
+            if stage == 0:
+                for j in range(ns):
+                    Y[k, j] = y[j]
+                for j in range(naux):
+                    AUX[k, j] = aux[j]
+                _update_loads(n, ucol, par, acc, wk, axt, na, loads, lw, NF, NR, Z)
+                for j in range(2 * n):
+                    ACC[k, j] = acc[j]
+                if k == nsteps or status != OK:
+                    stop = True
+                    break
+        if stop:
             break
-        i1 = i0 + 1
-        i2 = i0 + 2
-        for j in range(ns):
-            yt[j] = y[j] + h2 * k1[j]
-        _rhs(yt, delta_h[i1], kap_h, i1, fd_h[i1], uref_h[i1], loads, par, axt, tp2, wk, k2,
-             False, aux, acc)
-        for j in range(ns):
-            yt[j] = y[j] + h2 * k2[j]
-        _rhs(yt, delta_h[i1], kap_h, i1, fd_h[i1], uref_h[i1], loads, par, axt, tp2, wk, k3,
-             False, aux, acc)
-        for j in range(ns):
-            yt[j] = y[j] + dt * k3[j]
-        _rhs(yt, delta_h[i2], kap_h, i2, fd_h[i2], uref_h[i2], loads, par, axt, tp2, wk, k4,
-             False, aux, acc)
         finite = True
         for j in range(ns):
-            y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            y[j] += dt / 6.0 * (ks[j] + 2.0 * ks[ns + j] + 2.0 * ks[2 * ns + j] + ks[3 * ns + j])
             if not np.isfinite(y[j]):
                 finite = False
         if not finite:
@@ -390,4 +570,52 @@ def run_train(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, a
         k += 1
         if status != OK:
             last = k  # record the state that left the model's validity, then stop
-    return Y, AUX, ACC, status, last, which
+    return status, last, which
+
+
+@njit(cache=True, error_model="numpy")
+def _run_generic(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, axt, tp2, Y,
+                 AUX, ACC, buf):
+    """The loop for any tire models (the registry's dispatch, exact kernels, strict IEEE
+    arithmetic): also the reference of the fast loops."""
+    return _run(FAMILY_GENERIC, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol,
+                axt, tp2, Y, AUX, ACC, buf)
+
+
+@njit(cache=True, error_model="numpy", fastmath=FAST)
+def _run_plain(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, axt, tp2, Y,
+               AUX, ACC, buf):
+    """The loop for small tire models on every axle (linear, Dugoff, brush inlined, entered
+    with ``tan(alpha)``), with the fast-math flags :data:`FAST`."""
+    return _run(FAMILY_PLAIN, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol,
+                axt, tp2, Y, AUX, ACC, buf)
+
+
+_RUN = {FAMILY_GENERIC: _run_generic, FAMILY_PLAIN: _run_plain}
+
+
+def run_train(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, axt, tp2,
+              family=FAMILY_GENERIC):
+    """RK4 over ``nsteps`` steps of ``dt``; inputs on the half-step grid (length 2 nsteps + 1).
+
+    ``family`` (:func:`tire_family`) selects the compiled loop: :data:`FAMILY_PLAIN` for small
+    tire models on every axle (inlined, fast-math :data:`FAST`), :data:`FAMILY_GENERIC` for any
+    (and the reference: the exact kernels in strict IEEE arithmetic).
+
+    Returns ``(Y, AUX, ACC, status, last, which)``: states and recorded quantities at every step
+    (rows ``0 .. last``), the status code, the last row and the articulation index that
+    passed the limit (status ARTICULATION).
+    """
+    n = ucol.shape[1]
+    na = axt.shape[0]
+    ns = y0.shape[0]
+    Y = np.empty((nsteps + 1, ns))
+    AUX = np.empty((nsteps + 1, N_AUX_AXLE * na + 2))
+    ACC = np.empty((nsteps + 1, 2 * n))
+    buf = np.empty(work_size(ns, n, na))
+    c = np.ascontiguousarray
+    status, last, which = _RUN[int(family)](
+        c(y0, dtype=float), float(dt), int(nsteps), c(delta_h, dtype=float), c(kap_h, dtype=float),
+        c(fd_h, dtype=float), c(uref_h, dtype=float), c(loads0, dtype=float), c(par, dtype=float),
+        c(ucol, dtype=float), c(axt, dtype=float), c(tp2, dtype=float), Y, AUX, ACC, buf)
+    return Y, AUX, ACC, int(status), int(last), int(which)

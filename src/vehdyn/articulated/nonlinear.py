@@ -47,6 +47,14 @@ class NonlinearTrain:
         A run ends when the forward speed falls below this [m/s].
     max_articulation : float
         Validity limit of every articulation angle [rad] (pi/2).
+
+    Attributes
+    ----------
+    tire_family : int
+        The compiled loop the runs use (:func:`vehdyn.articulated.kernel.tire_family`):
+        ``kernel.FAMILY_PLAIN`` when every axle carries a small model (linear, Dugoff, brush:
+        inlined, fast-math), else ``kernel.FAMILY_GENERIC`` (any model; the reference loop,
+        to which it may be set for a check: the same results to round-off, slower).
     """
 
     def __init__(self, combination: Combination, *, mu_scale: float = 1.0,
@@ -119,6 +127,7 @@ class NonlinearTrain:
         self._axt = np.column_stack([np.array(aunit, float), ax, asr, antire,
                                      np.array(acode, float), adrive, np.array(agroup, float)])
         self._loads0 = np.array(lds, dtype=float)
+        self.tire_family = kn.tire_family(acode)
         self.axle_names = tuple(names)
         xF = float(xs0[xs0 > 0].mean())
         scalars = np.array([comb.total_mass, GRAVITY, self.mu_scale, self.speed_gains[0],
@@ -234,7 +243,7 @@ class NonlinearTrain:
             y0[n + 2:2 * n + 1] = a0
         Y, AUX, ACC, status, last, which = kn.run_train(
             y0, float(dt), N, d, kap, fd, ur, self._loads0, self._par, self._ucol, self._axt,
-            self._tp2)
+            self._tp2, self.tire_family)
         m = last + 1
         res = self._result(t[:m], Y[:m], AUX[:m], ACC[:m], dt, status)
         if status == kn.ARTICULATION:
