@@ -241,12 +241,13 @@ def _axle_forces_overload(family, code, p, fz, vxw, vyw, kappa, mu, want_alpha):
 
 # -- right-hand side -------------------------------------------------------------------------
 @njit(error_model="numpy", inline="always")
-def _rhs(fam, y, delta, kap, kcol, ncol, fd_ol, uref, loads, par, axt, tp, tpw, na, wk, dy,
-         rec, aux, acc):
+def _rhs(fam, y, delta, kap, kcol, ncol, fd_ol, uref, loads, fzt, par, axt, tp, tpw, na, wk,
+         dy, rec, aux, acc):
     """Derivatives ``dy`` of the state ``y`` (every array a flat view: ``axt`` row-major with
     :data:`_NACOL` columns, ``kap`` the slips row-major with ``ncol`` columns, ``tp`` the tire
-    params with ``tpw`` per axle); with ``rec`` the recorded quantities in ``aux`` and the CG
-    accelerations in ``acc``."""
+    params with ``tpw`` per axle, ``loads`` the axle loads and ``fzt`` the load per tire of
+    this step); with ``rec`` the recorded quantities in ``aux`` and the CG accelerations in
+    ``acc``."""
     n = int(par[_N])
     oU = _HEAD
     oG = oU + _NUCOL * n
@@ -314,7 +315,7 @@ def _rhs(fam, y, delta, kap, kcol, ncol, fd_ol, uref, loads, par, axt, tp, tpw, 
         vxw = vx * cj + vy * sj
         vyw = -vx * sj + vy * cj
         nt = axt[oa + _ANT]
-        fz = loads[j] / nt
+        fz = fzt[j]
         alpha, fx, fy = axle_forces(fam, int(axt[oa + _ACODE]),
                                     contiguous_view(tp, j * tpw, tpw), fz, vxw, vyw,
                                     kap[j * ncol + kcol], par[_MU], rec)
@@ -408,12 +409,15 @@ def _rhs(fam, y, delta, kap, kcol, ncol, fd_ol, uref, loads, par, axt, tp, tpw, 
 
 
 @njit(error_model="numpy", inline="always")
-def _update_loads(n, ucol, par, acc, wk, axt, na, loads, lw, NF, NR, Z):
-    """Quasi-static axle loads from this step's accelerations and hitch forces (in place).
+def _update_loads(n, ucol, par, acc, wk, axt, na, loads, fzt, grp, lw, NG, Z):
+    """Quasi-static axle loads (and loads per tire ``fzt``) from this step's accelerations and
+    hitch forces (in place).
 
-    Flat views: ``ucol`` the unit columns (9 rows of n), ``lw`` work rows of ``n + 1``: hx, hy
-    (n + 1), axl, ayl, Xf, Xr (n); ``acc`` is overwritten with the longitudinal and lateral
-    accelerations of every CG in its unit's axes.
+    Flat views: ``ucol`` the unit columns (9 rows of n), ``grp`` per axle its group's row of
+    ``NG`` and the group's axle count (:func:`_axle_groups`), ``NG`` the group loads (the
+    first unit's front group, then every unit's rear or only group), ``lw`` work rows of
+    ``n + 1``: hx, hy (n + 1), axl, ayl, Xf, Xr (n); ``acc`` is overwritten with the
+    longitudinal and lateral accelerations of every CG in its unit's axes.
     """
     ocb = 0
     osb = n
@@ -440,24 +444,36 @@ def _update_loads(n, ucol, par, acc, wk, axt, na, loads, lw, NF, NR, Z):
                 contiguous_view(ucol, _UC * n, n), contiguous_view(ucol, _UE * n, n),
                 contiguous_view(ucol, _UHF * n, n), contiguous_view(ucol, _UHR * n, n),
                 par[_XF], contiguous_view(ucol, _UXR * n, n), contiguous_view(lw, 2 * w, n),
-                contiguous_view(lw, 4 * w, n), contiguous_view(lw, 5 * w, n), par[_GRAV], NF,
-                NR, Z)
+                contiguous_view(lw, 4 * w, n), contiguous_view(lw, 5 * w, n), par[_GRAV],
+                contiguous_view(NG, 0, 1), contiguous_view(NG, 1, n), Z)
     for i in range(n):
         acc[2 * i] = lw[2 * w + i]
         acc[2 * i + 1] = lw[3 * w + i]
     for j in range(na):
-        g = int(axt[j * _NACOL + _AGROUP])
-        if g < 0:  # the first unit's front group; -count
-            val = NF[0] / (-g)
-        else:
-            val = NR[g // 1000] / (g % 1000)
+        val = NG[int(grp[2 * j])] / grp[2 * j + 1]
         loads[j] = val if val > 0.0 else 0.0
+        fzt[j] = loads[j] / axt[j * _NACOL + _ANT]
+
+
+@njit(error_model="numpy", inline="always")
+def _axle_groups(axt, na, grp):
+    """Decode the axles' group codes (column ``_AGROUP``: ``-count`` for the first unit's front
+    group, ``1000 i + count`` for unit i's rear or only group) into ``grp``: per axle the
+    group's row of the group loads ``[NF, NR_0 .. NR_n-1]`` and its axle count."""
+    for j in range(na):
+        g = int(axt[j * _NACOL + _AGROUP])
+        if g < 0:
+            grp[2 * j] = 0.0
+            grp[2 * j + 1] = -g
+        else:
+            grp[2 * j] = 1 + g // 1000
+            grp[2 * j + 1] = g % 1000
 
 
 def work_size(n_states, n_units, n_axles) -> int:
     """Length of the work buffer of :func:`run_train`."""
     n = n_units
-    return (6 * n_states + 6 * n + n * n + N_AUX_AXLE * n_axles + 2 + 2 * n + n_axles
+    return (6 * n_states + 6 * n + n * n + N_AUX_AXLE * n_axles + 2 + 2 * n + 4 * n_axles
             + 6 * (n + 1) + 1 + 2 * n)
 
 
@@ -485,7 +501,7 @@ def _run(fam, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par_a, ucol_
     axt = _view(axt_a)
     tp = _view(tp2_a)
     kap = _view(kap_h)
-    # work buffer: y, yt, k1..k4, wk, aux, acc, loads, lw, NF, NR, Z
+    # work buffer: y, yt, k1..k4, wk, aux, acc, loads, fzt, grp, lw, NG, Z
     o = 0
     y = contiguous_view(buf, o, ns)
     o += ns
@@ -501,12 +517,14 @@ def _run(fam, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par_a, ucol_
     o += 2 * n
     loads = contiguous_view(buf, o, na)
     o += na
+    fzt = contiguous_view(buf, o, na)
+    o += na
+    grp = contiguous_view(buf, o, 2 * na)
+    o += 2 * na
     lw = contiguous_view(buf, o, 6 * (n + 1))
     o += 6 * (n + 1)
-    NF = contiguous_view(buf, o, 1)
-    o += 1
-    NR = contiguous_view(buf, o, n)
-    o += n
+    NG = contiguous_view(buf, o, 1 + n)
+    o += 1 + n
     Z = contiguous_view(buf, o, n)
     for j in range(buf.shape[0]):
         buf[j] = 0.0
@@ -514,6 +532,8 @@ def _run(fam, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par_a, ucol_
         y[j] = y0[j]
     for j in range(na):
         loads[j] = loads0[j]
+        fzt[j] = loads[j] / axt[j * _NACOL + _ANT]
+    _axle_groups(axt, na, grp)
     status = OK
     last = nsteps
     which = -1
@@ -536,14 +556,14 @@ def _run(fam, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par_a, ucol_
                 for j in range(ns):
                     yt[j] = y[j] + h * ks[ko + j]
                 src = yt
-            _rhs(fam, src, delta_h[ih], kap, ih, ncol, fd_h[ih], uref_h[ih], loads, par, axt,
-                 tp, tpw, na, wk, contiguous_view(ks, stage * ns, ns), stage == 0, aux, acc)
+            _rhs(fam, src, delta_h[ih], kap, ih, ncol, fd_h[ih], uref_h[ih], loads, fzt, par,
+                 axt, tp, tpw, na, wk, contiguous_view(ks, stage * ns, ns), stage == 0, aux, acc)
             if stage == 0:
                 for j in range(ns):
                     Y[k, j] = y[j]
                 for j in range(naux):
                     AUX[k, j] = aux[j]
-                _update_loads(n, ucol, par, acc, wk, axt, na, loads, lw, NF, NR, Z)
+                _update_loads(n, ucol, par, acc, wk, axt, na, loads, fzt, grp, lw, NG, Z)
                 for j in range(2 * n):
                     ACC[k, j] = acc[j]
                 if k == nsteps or status != OK:
