@@ -207,6 +207,21 @@ class NonlinearTrain:
             ``drive_force`` and ``steer``. Meta ``axle_names``, ``stopped`` (time at which the
             speed fell below ``min_speed``, or None).
         """
+        t, args = self._kernel_inputs(speed, steer, t_end, dt, brake_slip, speed_target,
+                                      drive_force, articulation0)
+        Y, AUX, ACC, status, last, which = kn.run_train(*args, self.tire_family)
+        m = last + 1
+        res = self._result(t[:m], Y[:m], AUX[:m], ACC[:m], dt, status)
+        if status == kn.ARTICULATION:
+            raise self._articulation_error(res, Y[last], which, float(t[last]))
+        if status == kn.NOT_FINITE:
+            raise SimulationError("nan", float(t[last]), "a state became NaN or infinite", res)
+        return res
+
+    def _kernel_inputs(self, speed, steer, t_end, dt, brake_slip, speed_target, drive_force,
+                       articulation0):
+        """The output times and the arguments of :func:`vehdyn.articulated.kernel.run_train`
+        (before the tire family) for :meth:`simulate`'s inputs, checked."""
         from ..handling.lti import time_grid
         from ..maneuvers.base import evaluate
 
@@ -241,16 +256,8 @@ class NonlinearTrain:
                 raise ParameterError("articulation0", articulation0,
                                      f"must be {n - 1} finite angles below the limit [rad]")
             y0[n + 2:2 * n + 1] = a0
-        Y, AUX, ACC, status, last, which = kn.run_train(
-            y0, float(dt), N, d, kap, fd, ur, self._loads0, self._par, self._ucol, self._axt,
-            self._tp2, self.tire_family)
-        m = last + 1
-        res = self._result(t[:m], Y[:m], AUX[:m], ACC[:m], dt, status)
-        if status == kn.ARTICULATION:
-            raise self._articulation_error(res, Y[last], which, float(t[last]))
-        if status == kn.NOT_FINITE:
-            raise SimulationError("nan", float(t[last]), "a state became NaN or infinite", res)
-        return res
+        return t, (y0, float(dt), N, d, kap, fd, ur, self._loads0, self._par, self._ucol,
+                   self._axt, self._tp2)
 
     def _result(self, t, Y, AUX, ACC, dt, status):
         from ..sim import SimResult
@@ -264,6 +271,8 @@ class NonlinearTrain:
         headings = [theta0]
         for k in range(1, n):
             headings.append(headings[-1] - Y[:, n + 1 + k])
+        cos_h = [np.cos(h) for h in headings]  # once per heading (unit i sums k <= i)
+        sin_h = [np.sin(h) for h in headings]
         for i in range(n):
             data[f"yaw_rate{i + 1}"] = Y[:, 2 + i]
             units[f"yaw_rate{i + 1}"] = "rad/s"
@@ -271,8 +280,8 @@ class NonlinearTrain:
             units[f"heading{i + 1}"] = "rad"
             xi, yi = X0.copy(), Y0.copy()
             for k in range(i + 1):
-                xi += self._G[i, k] * np.cos(headings[k])
-                yi += self._G[i, k] * np.sin(headings[k])
+                xi += self._G[i, k] * cos_h[k]
+                yi += self._G[i, k] * sin_h[k]
             data[f"x{i + 1}"], data[f"y{i + 1}"] = xi, yi
             units[f"x{i + 1}"] = units[f"y{i + 1}"] = "m"
             data[f"longitudinal_acceleration{i + 1}"] = ACC[:, 2 * i]
