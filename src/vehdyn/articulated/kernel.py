@@ -241,14 +241,13 @@ def _axle_forces_overload(family, code, p, fz, vxw, vyw, kappa, mu, want_alpha):
 
 # -- right-hand side -------------------------------------------------------------------------
 @njit(error_model="numpy", inline="always")
-def _rhs(fam, y, delta, kap, kcol, ncol, fd_ol, uref, loads, fzt, par, axt, tp, tpw, na, wk,
-         dy, rec, aux, acc):
+def _rhs(fam, n, y, delta, kap, kcol, ncol, fd_ol, uref, loads, fzt, par, axt, tp, tpw, na,
+         wk, dy, rec, aux, acc):
     """Derivatives ``dy`` of the state ``y`` (every array a flat view: ``axt`` row-major with
     :data:`_NACOL` columns, ``kap`` the slips row-major with ``ncol`` columns, ``tp`` the tire
     params with ``tpw`` per axle, ``loads`` the axle loads and ``fzt`` the load per tire of
     this step); with ``rec`` the recorded quantities in ``aux`` and the CG accelerations in
-    ``acc``."""
-    n = int(par[_N])
+    ``acc``. ``n`` the number of units (a compile-time constant in the plain loop)."""
     oU = _HEAD
     oG = oU + _NUCOL * n
     oS = oG + n * n
@@ -485,12 +484,11 @@ def _view(a):
 
 
 @njit(error_model="numpy", inline="always")
-def _run(fam, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par_a, ucol_a, axt_a,
+def _run(fam, n, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par_a, ucol_a, axt_a,
          tp2_a, Y, AUX, ACC, buf):
     """The RK4 step loop (see :func:`run_train`): every array read or written at every step is
     a view of an argument without a reference count; one call site of the right-hand side for
-    the four stages."""
-    n = ucol_a.shape[1]
+    the four stages. ``n`` the number of units."""
     na = axt_a.shape[0]
     ns = y0.shape[0]
     naux = N_AUX_AXLE * na + 2
@@ -556,7 +554,7 @@ def _run(fam, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par_a, ucol_
                 for j in range(ns):
                     yt[j] = y[j] + h * ks[ko + j]
                 src = yt
-            _rhs(fam, src, delta_h[ih], kap, ih, ncol, fd_h[ih], uref_h[ih], loads, fzt, par,
+            _rhs(fam, n, src, delta_h[ih], kap, ih, ncol, fd_h[ih], uref_h[ih], loads, fzt, par,
                  axt, tp, tpw, na, wk, contiguous_view(ks, stage * ns, ns), stage == 0, aux, acc)
             if stage == 0:
                 for j in range(ns):
@@ -598,20 +596,20 @@ def _run_generic(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol
                  AUX, ACC, buf):
     """The loop for any tire models (the registry's dispatch, exact kernels, strict IEEE
     arithmetic): also the reference of the fast loops."""
-    return _run(FAMILY_GENERIC, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol,
-                axt, tp2, Y, AUX, ACC, buf)
+    return _run(FAMILY_GENERIC, ucol.shape[1], y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h,
+                loads0, par, ucol, axt, tp2, Y, AUX, ACC, buf)
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
-def _run_plain(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, axt, tp2, Y,
-               AUX, ACC, buf):
+def _run_plain(units, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, axt, tp2,
+               Y, AUX, ACC, buf):
     """The loop for small tire models on every axle (linear, Dugoff, brush inlined, entered
-    with ``tan(alpha)``), with the fast-math flags :data:`FAST`."""
-    return _run(FAMILY_PLAIN, y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol,
-                axt, tp2, Y, AUX, ACC, buf)
-
-
-_RUN = {FAMILY_GENERIC: _run_generic, FAMILY_PLAIN: _run_plain}
+    with ``tan(alpha)``), with the fast-math flags :data:`FAST`, compiled (and cached) per
+    number of units: ``units`` is a tuple of that length (its type carries the number, a
+    constant of the compiled code: the loops over the units unrolled, the work offsets known,
+    about a fifth faster than a run-time count)."""
+    return _run(FAMILY_PLAIN, len(units), y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0,
+                par, ucol, axt, tp2, Y, AUX, ACC, buf)
 
 
 def run_train(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, axt, tp2,
@@ -634,8 +632,12 @@ def run_train(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, a
     ACC = np.empty((nsteps + 1, 2 * n))
     buf = np.empty(work_size(ns, n, na))
     c = np.ascontiguousarray
-    status, last, which = _RUN[int(family)](
-        c(y0, dtype=float), float(dt), int(nsteps), c(delta_h, dtype=float), c(kap_h, dtype=float),
-        c(fd_h, dtype=float), c(uref_h, dtype=float), c(loads0, dtype=float), c(par, dtype=float),
-        c(ucol, dtype=float), c(axt, dtype=float), c(tp2, dtype=float), Y, AUX, ACC, buf)
+    args = (c(y0, dtype=float), float(dt), int(nsteps), c(delta_h, dtype=float),
+            c(kap_h, dtype=float), c(fd_h, dtype=float), c(uref_h, dtype=float),
+            c(loads0, dtype=float), c(par, dtype=float), c(ucol, dtype=float),
+            c(axt, dtype=float), c(tp2, dtype=float), Y, AUX, ACC, buf)
+    if int(family) == FAMILY_PLAIN:
+        status, last, which = _run_plain((0,) * n, *args)
+    else:
+        status, last, which = _run_generic(*args)
     return Y, AUX, ACC, int(status), int(last), int(which)
