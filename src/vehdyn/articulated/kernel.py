@@ -627,9 +627,11 @@ def run_train(y0, dt, nsteps, delta_h, kap_h, fd_h, uref_h, loads0, par, ucol, a
     n = ucol.shape[1]
     na = axt.shape[0]
     ns = y0.shape[0]
-    Y = np.empty((nsteps + 1, ns))
-    AUX = np.empty((nsteps + 1, N_AUX_AXLE * na + 2))
-    ACC = np.empty((nsteps + 1, 2 * n))
+    # column-major: each recorded quantity contiguous (the result's columns are copied and
+    # transformed column by column)
+    Y = np.empty((nsteps + 1, ns), order="F")
+    AUX = np.empty((nsteps + 1, N_AUX_AXLE * na + 2), order="F")
+    ACC = np.empty((nsteps + 1, 2 * n), order="F")
     buf = np.empty(work_size(ns, n, na))
     c = np.ascontiguousarray
     args = (c(y0, dtype=float), float(dt), int(nsteps), c(delta_h, dtype=float),
