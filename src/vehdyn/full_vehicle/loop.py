@@ -303,12 +303,11 @@ def _integrate_into(P, tfam, tcode, tpar_a, road_a, fric_a, sw_open, drive, brak
 
 # ---------------------------------------------------------------- entry points per tire family
 # numba compiles (and caches) each family's loop on its first use; a car on Dugoff tires never
-# compiles the Magic Formula. A single run calls its family's loop directly, a batch calls the
-# same loop from its parallel body: the loop gives the same bits either way, on any number of
-# threads and in another process (tested: tests/test_full_vehicle_batch.py,
-# tests/test_robust_battery.py, tests/test_sweep_dask.py), as long as fast-math leaves out
-# reassociation and every array argument is C-contiguous (one specialisation; the Python
-# entry points make them so).
+# compiles the Magic Formula. Every run, alone or in a batch, goes through the same compiled
+# batch function of its family: one machine code, hence the same bits for a run whether it is
+# simulated alone, in a parallel batch, on any number of threads or in another process (a run
+# linked into another caller is optimised with it and may differ in the last bit). Every
+# array reaches it C-contiguous (run_batch makes them so): one compiled specialisation.
 # The step loop stays a function of its own: inlined into the parallel loop's body, numba's
 # parfor passes mistranslated it (wrong wheel loads from the first step).
 
@@ -396,10 +395,6 @@ def run_batch_generic(P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, 
                dt, n_steps, every, method, final_row, sel, out_sel, status, kstop, nrows, chunk)
 
 
-#: The compiled loop of one run of each tire family.
-INTEGRATE_INTO = {FAMILY_PLAIN: integrate_into_plain, FAMILY_MF: integrate_into_mf,
-                  FAMILY_GENERIC: integrate_into_generic}
-
 #: The compiled runs of each tire family (:mod:`vehdyn.full_vehicle.tire_set`).
 RUN_BATCH = {FAMILY_PLAIN: run_batch_plain, FAMILY_MF: run_batch_mf,
              FAMILY_GENERIC: run_batch_generic}
@@ -452,19 +447,24 @@ def integrate(P, tfam, tcode, tpar, road, fric, sw_open, drive, brake, vtarget, 
     stopped (``out`` needs a spare row). ``status`` is 0 or a ``STATUS_*`` code with ``k`` the
     step at which the run stopped; ``rows`` the number of rows written.
 
-    The run calls its tire family's compiled loop (``integrate_into_<family>``) directly: the
-    batch's ``prange`` wrapper is not compiled for a single run (it doubled the first run's
-    compile time), and the loop gives the same bits alone and inside the batch (tested).
-    ``cmem`` gives the controller memory's size; it starts zeroed.
+    The run goes through the compiled batch of its tire family as a batch of one (``cmem``
+    gives the controller memory's size; it starts zeroed). Calling the family's loop directly
+    would compile faster (38 s instead of 58 s of CPU for a first simulate) but gave results
+    that differed from the batch's in the last bit depending on what the process had compiled
+    before (the Dask tests caught it): one machine code for every run keeps the bits equal.
     """
-    rec = np.asarray(P).reshape(1)[0]
-    W = np.empty(1, WORK_DTYPE)  # the loop sets what it reads
-    mem = np.zeros(max(np.asarray(cmem).size, 1))
-    c = np.ascontiguousarray  # one compiled specialisation (see run_batch)
     if not out.flags.c_contiguous:
         raise ValueError("integrate: out must be C-contiguous (written in place)")
-    st, k, rows = INTEGRATE_INTO[int(tfam)](
-        rec, int(tcode), c(tpar, dtype=np.float64), c(road), c(fric), c(sw_open), c(drive),
-        c(brake), c(vtarget), c(cp), mem, c(x0, dtype=np.float64), float(dt), int(n_steps),
-        int(out_every), int(method), out, bool(final_row), W[0])
-    return int(st), int(k), int(rows)
+    one = np.asarray(P).reshape(1)
+    out3 = out.reshape(1, out.shape[0], out.shape[1])  # a view: the run writes into ``out``
+    status = np.zeros(1, dtype=np.int64)
+    kstop = np.zeros(1, dtype=np.int64)
+    nrows = run_batch(one, tfam, np.array([tcode], dtype=np.int64), tpar.reshape(1, -1), road,
+                      fric, sw_open.reshape(1, -1), drive.reshape(1, -1), brake.reshape(1, -1),
+                      vtarget.reshape(1, -1), cp.reshape(1, -1), max(np.asarray(cmem).size, 1),
+                      x0.reshape(1, -1), dt, n_steps, out_every, method, _ALL_COLUMNS, out3,
+                      status, kstop, 1, final_row=final_row)
+    return int(status[0]), int(kstop[0]), int(nrows[0])
+
+
+_ALL_COLUMNS = np.arange(N_OUT_COLS, dtype=np.int64)
