@@ -3,6 +3,7 @@ sweep (a file or a shipped sweep name) and write its dataset, tables, plots and 
 
 from __future__ import annotations
 
+import io
 import json
 import math
 
@@ -67,7 +68,7 @@ def register(app: typer.Typer) -> None:
         t0 = time.perf_counter()
         try:
             with typer.progressbar(length=design.n_runs, label="running", show_pos=True,
-                                   file=None if not as_json else open("/dev/null", "w")) as bar:
+                                   file=None if not as_json else io.StringIO()) as bar:
                 last = [0]
 
                 def progress(done, _total):
