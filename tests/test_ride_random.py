@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import quad
 
@@ -47,6 +47,7 @@ def test_newland_i2_formula_of_the_slides():
 
 @settings(max_examples=40, deadline=None)
 @given(n=st.integers(1, 7), seed=st.integers(0, 10_000))
+@example(n=7, seed=3370)  # found by a fresh-clone run: a 1e-9 integral
 def test_closed_forms_agree_with_lyapunov_up_to_order_7(n, seed):
     """Newland's determinant formula (n <= 7), Åström's recursion and the Lyapunov route give
     the same integral of |H|^2 for random stable rational H of order n (to 1e-8 / 1e-7); a
@@ -69,7 +70,9 @@ def test_closed_forms_agree_with_lyapunov_up_to_order_7(n, seed):
         s = 1j * w
         return abs(np.polyval(num, s) / np.polyval(den, s)) ** 2
 
-    q = 2 * quad(h2, 0, np.inf, limit=400)[0]
+    # relative accuracy only (quad's default absolute tolerance, 1.5e-8, exceeds the integral
+    # of a small H: n=7, seed=3370 gives 1e-9, which it missed by 0.26 %)
+    q = 2 * quad(h2, 0, np.inf, limit=400, epsabs=0.0, epsrel=1e-6)[0]
     assert q == pytest.approx(ly, rel=1e-3)  # adaptive quadrature of a sharp peak: 0.1 %
 
 
