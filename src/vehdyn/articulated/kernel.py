@@ -68,10 +68,11 @@ FAMILY_GENERIC = 0
 #: Small models (registry flag ``inline4``: linear, Dugoff, brush) on every axle, inlined.
 FAMILY_PLAIN = 1
 _PLAIN_CODES = frozenset(e.code for e in _INLINE4)
-#: fast-math flags of the plain loop, as the full vehicle's: FMA contraction, reciprocals, no
-#: signed zeros; no reassociation (the same bits wherever the loop is compiled) and no
-#: "nnan"/"ninf" (a NaN or an infinity stays detectable).
-FAST = {"contract", "arcp", "nsz"}
+#: fast-math flags of the plain loop, as the full vehicle's: reciprocals and no signed zeros;
+#: no reassociation and no FMA contraction (either makes the bits depend on where the loop is
+#: compiled: in this process or loaded from numba's cache) and no "nnan"/"ninf" (a NaN or an
+#: infinity stays detectable).
+FAST = {"arcp", "nsz"}
 _NAN = math.nan
 #: Recorded quantities per axle: slip angle, Fx, Fy (wheel frame), vertical load.
 N_AUX_AXLE = 4

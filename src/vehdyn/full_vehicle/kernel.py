@@ -121,12 +121,14 @@ from .tire_set import FAMILY_GENERIC, FAMILY_MF, FAMILY_PLAIN, tire_set_forces
 
 __all__ = ["rhs", "steer_inputs", "kinematic_outputs", "WORK_DTYPE", "derivative"]
 
-# fast-math flags of the hot kernels: no "nnan"/"ninf", so NaN and infinity stay detectable,
-# and no "reassoc": reassociation lets LLVM reorder sums differently wherever the loop is
-# inlined or linked (the single run, the parallel batch, a Dask worker that compiled it in
-# another order), which made batch and single runs differ in the last bit. Fused multiply-add
-# ("contract") and reciprocals ("arcp") keep results identical across all of them.
-FAST = {"contract", "arcp", "nsz"}
+# fast-math flags of the hot kernels: no "nnan"/"ninf", so NaN and infinity stay detectable;
+# no "reassoc" and no "contract". Both let LLVM's result depend on where the loop is inlined
+# or linked: reassociation reorders sums, and fused multiply-add is formed or not depending on
+# which products and sums end up side by side after inlining. With "contract" the loop
+# compiled in this process and the same loop loaded from numba's on-disk cache (a Dask worker,
+# a later run) differed in the last bit (the loop is re-optimised when the batch links it).
+# Reciprocals ("arcp": 1/m hoisted out of the step loop) and "nsz" keep results identical.
+FAST = {"arcp", "nsz"}
 
 _N_MEAS_MAX = 64  # room for the controller's measurement vector
 _N_OUT_MAX = 8
