@@ -24,9 +24,15 @@ def test_version(capsys):
     assert code == 0 and out.strip() == f"vehdyn {vd.__version__}"
 
 
-def test_shell_completion_script(capsys):
-    code, out, _ = run_cli(capsys, "--show-completion", "bash")
-    assert code == 0 and "complete" in out and "vehdyn" in out
+def test_shell_completion_script(capsys, monkeypatch):
+    # typer takes the shell from the parent process (shellingham), not from an argument: under
+    # a pytest-xdist worker or an orphaned background job the parent is no shell, so the test
+    # names it (a bash parent)
+    import typer.completion
+
+    monkeypatch.setattr(typer.completion, "_get_shell_name", lambda: "bash")
+    code, out, err = run_cli(capsys, "--show-completion")
+    assert code == 0 and "complete" in out and "vehdyn" in out, (code, out, err)
 
 
 def test_quiet_prints_nothing_but_json(capsys):

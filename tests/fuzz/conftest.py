@@ -1,11 +1,12 @@
 """Fuzz run options and the report hook.
 
-``python -m pytest tests/fuzz --fuzz-examples N`` runs every fuzz test with about N
+``python -m pytest tests/fuzz -n 0 --fuzz-examples N`` runs every fuzz test with about N
 hypothesis examples (times the test's weight) and writes ``tests/fuzz/REPORT.md`` (or
 ``--fuzz-report PATH``): cases per input kind, how they ended, failures, the invariants.
 Without the option (the default suite, ``python -m pytest`` from the repository root, which
 collects ``tests/fuzz`` too) each test runs a small derandomised budget
-(:data:`fuzzkit.BUDGET`) and no report is written.
+(:data:`fuzzkit.BUDGET`) and no report is written. The report counts the cases of one
+process, so ``--fuzz-examples`` asks for ``-n 0`` (no pytest-xdist workers).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import time
 from pathlib import Path
 
 import fuzzkit
+import pytest
 
 
 def pytest_addoption(parser):
@@ -34,6 +36,11 @@ def _option(config, name):
 
 def pytest_configure(config):
     n = _option(config, "fuzz_examples")
+    if n is not None and _option(config, "numprocesses"):
+        raise pytest.UsageError(
+            f"--fuzz-examples {n} writes a report of the cases run in this process: run it "
+            "with -n 0 (no pytest-xdist workers), e.g. python -m pytest tests/fuzz -n 0 "
+            f"--fuzz-examples {n}")
     if n is not None:
         fuzzkit.BUDGET["examples"] = max(1, int(n))
         fuzzkit.BUDGET["explicit"] = True
@@ -71,7 +78,7 @@ def render_report(wall: float) -> str:
     lines = [
         "# vehdyn fuzz report",
         "",
-        "Written by `python -m pytest tests/fuzz --fuzz-examples "
+        "Written by `python -m pytest tests/fuzz -n 0 --fuzz-examples "
         f"{fuzzkit.BUDGET['examples']}` (the pytest hook in `tests/fuzz/conftest.py`).",
         "",
         f"- cases in total: **{total}**; fuzz tests passed: {run['passed']}, failed: "
