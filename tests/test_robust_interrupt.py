@@ -14,8 +14,12 @@ import pytest
 
 import vehdyn as vd
 
+# A process started in the background (CI runners, "cmd &" in a script) inherits SIGINT
+# ignored, and Python then installs no KeyboardInterrupt handler: the script restores the
+# default handler first, as a terminal would give it.
 SELF_INTERRUPT = """
 import os, signal, sys
+signal.signal(signal.SIGINT, signal.default_int_handler)
 import vehdyn.study.full_vehicle_case as fvc
 from vehdyn.cli import main
 real = fvc.simulate_case
