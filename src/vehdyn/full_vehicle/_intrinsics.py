@@ -12,7 +12,7 @@ from numba import njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-__all__ = ["smooth_sign4", "float_bits", "all_finite", "data_pointer", "pointer_offset"]
+__all__ = ["smooth_sign4", "float_bits", "all_finite", "data_pointer", "pointer_offset", "call_c"]
 
 _EXP_MASK = 0x7FF0000000000000
 
@@ -101,3 +101,56 @@ def all_finite(s, n):
     for j in range(n):
         bad |= (float_bits(s[j]) & _EXP_MASK) == _EXP_MASK
     return bad == 0
+
+
+def _c_arg_type(ty):
+    """The C type an argument of :func:`call_c` is passed as: a pointer for arrays (their
+    data), records (numba passes them by reference) and pointers, int64 for integers and
+    booleans, double for floats; None for any other type."""
+    if isinstance(ty, (types.Array, types.Record, types.CPointer)):
+        return types.voidptr
+    if isinstance(ty, (types.Integer, types.Boolean)):
+        return types.int64
+    if isinstance(ty, types.Float):
+        return types.float64
+    return None
+
+
+@intrinsic
+def call_c(typingctx, address, args):
+    """Call the C function at ``address`` (a numba ``cfunc``'s ``address``) with the values
+    of the tuple ``args`` and return its int64 result.
+
+    Arrays are passed as their data pointer, records and pointers as ``void*``, integers and
+    booleans as int64, floats as double: the ``cfunc``'s signature must list the same C types
+    in the same order (:func:`c_signature` builds it). The callee is machine code of its own,
+    linked into nothing: every caller, in any process, runs the same instructions."""
+    if not isinstance(address, types.Integer) or not isinstance(args, types.BaseTuple):
+        return None
+    c_types = [_c_arg_type(t) for t in args.types]
+    if any(c is None for c in c_types):
+        return None
+
+    def codegen(context, builder, signature, llargs):
+        i64 = llvm_ir.IntType(64)
+        i8p = llvm_ir.IntType(8).as_pointer()
+        vals = []
+        for k, (ty, cty) in enumerate(zip(args.types, c_types)):
+            v = builder.extract_value(llargs[1], k)
+            if isinstance(ty, types.Array):
+                v = builder.bitcast(context.make_array(ty)(context, builder, value=v).data, i8p)
+            elif cty == types.voidptr:
+                v = builder.bitcast(v, i8p)
+            elif isinstance(ty, types.Boolean):
+                v = builder.zext(v, i64)
+            elif isinstance(ty, types.Integer):
+                if ty.bitwidth < 64:
+                    v = builder.sext(v, i64) if ty.signed else builder.zext(v, i64)
+            elif ty.bitwidth != 64:
+                v = builder.fpext(v, llvm_ir.DoubleType())
+            vals.append(v)
+        fnty = llvm_ir.FunctionType(i64, [v.type for v in vals])
+        fn = builder.inttoptr(llargs[0], fnty.as_pointer())
+        return builder.call(fn, vals)
+
+    return types.int64(address, args), codegen

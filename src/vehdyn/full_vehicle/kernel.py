@@ -122,13 +122,13 @@ from .tire_set import FAMILY_GENERIC, FAMILY_MF, FAMILY_PLAIN, tire_set_forces
 __all__ = ["rhs", "steer_inputs", "kinematic_outputs", "WORK_DTYPE", "derivative"]
 
 # fast-math flags of the hot kernels: no "nnan"/"ninf", so NaN and infinity stay detectable;
-# no "reassoc" and no "contract". Both let LLVM's result depend on where the loop is inlined
-# or linked: reassociation reorders sums, and fused multiply-add is formed or not depending on
-# which products and sums end up side by side after inlining. With "contract" the loop
-# compiled in this process and the same loop loaded from numba's on-disk cache (a Dask worker,
-# a later run) differed in the last bit (the loop is re-optimised when the batch links it).
-# Reciprocals ("arcp": 1/m hoisted out of the step loop) and "nsz" keep results identical.
-FAST = {"arcp", "nsz"}
+# no "reassoc" (it reorders sums). "contract" (fused multiply-add) and "arcp" (1/m hoisted out
+# of the step loop) make the result depend on the context the code is optimised in: the same
+# source inlined into two callers may round differently in the last bit. The step loop is
+# therefore compiled once, into one C entry point that every run calls (loop.py), so that a
+# run gives the same bits alone, in a batch, in this process or in one that loaded numba's
+# cache (a Dask worker).
+FAST = {"arcp", "nsz", "contract"}
 
 _N_MEAS_MAX = 64  # room for the controller's measurement vector
 _N_OUT_MAX = 8

@@ -10,9 +10,11 @@ safety checks and the decimated output. :func:`run_batch` runs many in parallel
 from __future__ import annotations
 
 import math
+import threading
+from functools import partial
 
 import numpy as np
-from numba import njit, prange
+from numba import carray, cfunc, from_dtype, njit, prange, types
 
 from .._polymath import fast_atan2
 from ..control.kernels import (
@@ -37,7 +39,7 @@ from ..control.kernels import (
     OUT_SW,
     controller_step,
 )
-from ._intrinsics import all_finite, data_pointer
+from ._intrinsics import all_finite, call_c, data_pointer
 from .kernel import FAST, WORK_DTYPE, kinematic_outputs, rhs, steer_inputs
 from .layout import (
     A_AX,
@@ -82,9 +84,10 @@ from .layout import (
     STATUS_SPIN_OUT,
     STATUS_WHEEL_LIFT,
 )
+from .packing import PARAM_DTYPE
 from .tire_set import FAMILY_GENERIC, FAMILY_MF, FAMILY_PLAIN
 
-__all__ = ["integrate", "run_batch", "new_work", "RUN_BATCH"]
+__all__ = ["integrate", "run_batch", "new_work", "RUN_BATCH", "loop_cfunc", "LOOP_SIGNATURE"]
 
 _rhs_inline = rhs  # rhs is declared inline="always": the loop's one call site gets its body
 
@@ -303,16 +306,48 @@ def _integrate_into(P, tfam, tcode, tpar_a, road_a, fric_a, sw_open, drive, brak
 
 # ---------------------------------------------------------------- entry points per tire family
 # numba compiles (and caches) each family's loop on its first use; a car on Dugoff tires never
-# compiles the Magic Formula. Every run, alone or in a batch, goes through the same compiled
-# batch function of its family: one machine code, hence the same bits for a run whether it is
-# simulated alone, in a parallel batch, on any number of threads or in another process (a run
-# linked into another caller is optimised with it and may differ in the last bit). Every
-# array reaches it C-contiguous (run_batch makes them so): one compiled specialisation.
-# The step loop stays a function of its own: inlined into the parallel loop's body, numba's
-# parfor passes mistranslated it (wrong wheel loads from the first step).
+# compiles the Magic Formula. Each family's step loop is one C function (a numba ``cfunc``, the
+# loop inlined into it) that the parallel batch calls by its address (``call_c``): the loop's
+# machine code exists once, and every run, alone or in a batch, on any number of threads, in
+# this process or in another that loaded it from numba's cache, executes the same
+# instructions, hence the same bits. A loop linked into its caller, as numba links a called
+# function, exists twice in a process that compiled it (its own and the caller's re-optimised
+# copy): the compiling process ran one copy, a process loading the cache the other, and with
+# fused multiply-add they differed in the last bit. The loop stays out of the parallel loop's
+# body (inlined there, numba's parfor passes mistranslated it: wrong wheel loads from the first
+# step). Every array reaches it C-contiguous (run_batch makes them so).
+
+_F64P = types.CPointer(types.float64)
+_I64P = types.CPointer(types.int64)
+_PARAM_REC = from_dtype(PARAM_DTYPE)
+_WORK_REC = from_dtype(WORK_DTYPE)
+
+#: The C signature of a family's step loop (the order :func:`_run_batch` passes them in);
+#: returns the status, writes the stop step and the number of rows to ``ret[0]``, ``ret[1]``.
+LOOP_SIGNATURE = types.int64(
+    types.CPointer(_PARAM_REC),  # P: the parameter record
+    types.int64,  # tcode
+    _F64P, types.int64,  # tpar, its length
+    _F64P, types.int64,  # road (flattened), its length
+    _F64P, types.int64,  # fric (packed friction map), its length
+    _F64P, _F64P, _F64P, _F64P,  # sw_open, drive, brake, vtarget (n_steps + 1 values each)
+    _F64P, types.int64,  # cp (controller parameters), its length
+    _F64P, types.int64,  # cmem (controller memory), its length
+    _F64P,  # x0 (N_STATE values)
+    types.float64, types.int64, types.int64, types.int64,  # dt, n_steps, out_every, method
+    _F64P, types.int64,  # out, its number of rows (N_OUT_COLS columns)
+    types.int64,  # final_row (0 or 1)
+    types.CPointer(_WORK_REC),  # W: the working record
+    _I64P,  # ret: [k, rows]
+)
 
 
-@njit(cache=True, error_model="numpy", nogil=True, fastmath=FAST)
+# The loops of the three families. ``forceinline``: LLVM inlines each into its C entry point,
+# whose machine code is then the only one that runs (the function's own compiled copy, which
+# numba makes as well, is never called). Inlined at numba's IR level instead (inline="always"
+# into a function whose arguments are the pointers' arrays), the loop lost the tire loads (a
+# numba inliner fault with these records; the wrapper with record arguments is correct).
+@njit(error_model="numpy", nogil=True, fastmath=FAST, forceinline=True)
 def integrate_into_plain(P, tcode, tpar, road, fric, sw_open, drive, brake, vtarget, cp, cmem,
                          x0, dt, n_steps, out_every, method, out, final_row, W):
     """The step loop for the plain tire family (Dugoff, linear, brush)."""
@@ -321,7 +356,7 @@ def integrate_into_plain(P, tcode, tpar, road, fric, sw_open, drive, brake, vtar
                            final_row, W)
 
 
-@njit(cache=True, error_model="numpy", nogil=True, fastmath=FAST)
+@njit(error_model="numpy", nogil=True, fastmath=FAST, forceinline=True)
 def integrate_into_mf(P, tcode, tpar, road, fric, sw_open, drive, brake, vtarget, cp, cmem, x0,
                       dt, n_steps, out_every, method, out, final_row, W):
     """The step loop for Magic Formula property files on all four wheels."""
@@ -330,7 +365,7 @@ def integrate_into_mf(P, tcode, tpar, road, fric, sw_open, drive, brake, vtarget
                            final_row, W)
 
 
-@njit(cache=True, error_model="numpy", nogil=True, fastmath=FAST)
+@njit(error_model="numpy", nogil=True, fastmath=FAST, forceinline=True)
 def integrate_into_generic(P, tcode, tpar, road, fric, sw_open, drive, brake, vtarget, cp, cmem,
                            x0, dt, n_steps, out_every, method, out, final_row, W):
     """The step loop for any tire model (the compiled dispatch of the tire registry)."""
@@ -339,10 +374,81 @@ def integrate_into_generic(P, tcode, tpar, road, fric, sw_open, drive, brake, vt
                            final_row, W)
 
 
-@njit(error_model="numpy", nogil=True, inline="always")
+# Their C entry points: a numba cfunc each (compiled by loop_cfunc on first use; module-level
+# functions, so that numba's cache tells them apart).
+def _loop_plain(P_p, tcode, tpar_p, n_tpar, road_p, n_road, fric_p, n_fric, sw_p, drv_p, brk_p,
+                vt_p, cp_p, n_cp, cmem_p, n_mem, x0_p, dt, n_steps, every, method, out_p, n_rows,
+                final_row, W_p, ret_p):
+    """The C entry point (:data:`LOOP_SIGNATURE`) of :func:`integrate_into_plain`."""
+    ret = carray(ret_p, 2)
+    status, k, rows = integrate_into_plain(
+        carray(P_p, 1)[0], tcode, carray(tpar_p, n_tpar), carray(road_p, n_road),
+        carray(fric_p, n_fric), carray(sw_p, n_steps + 1), carray(drv_p, n_steps + 1),
+        carray(brk_p, n_steps + 1), carray(vt_p, n_steps + 1), carray(cp_p, n_cp),
+        carray(cmem_p, n_mem), carray(x0_p, N_STATE), dt, n_steps, every, method,
+        carray(out_p, (n_rows, N_OUT_COLS)), final_row != 0, carray(W_p, 1)[0])
+    ret[0] = k
+    ret[1] = rows
+    return status
+
+
+def _loop_mf(P_p, tcode, tpar_p, n_tpar, road_p, n_road, fric_p, n_fric, sw_p, drv_p, brk_p,
+             vt_p, cp_p, n_cp, cmem_p, n_mem, x0_p, dt, n_steps, every, method, out_p, n_rows,
+             final_row, W_p, ret_p):
+    """The C entry point (:data:`LOOP_SIGNATURE`) of :func:`integrate_into_mf`."""
+    ret = carray(ret_p, 2)
+    status, k, rows = integrate_into_mf(
+        carray(P_p, 1)[0], tcode, carray(tpar_p, n_tpar), carray(road_p, n_road),
+        carray(fric_p, n_fric), carray(sw_p, n_steps + 1), carray(drv_p, n_steps + 1),
+        carray(brk_p, n_steps + 1), carray(vt_p, n_steps + 1), carray(cp_p, n_cp),
+        carray(cmem_p, n_mem), carray(x0_p, N_STATE), dt, n_steps, every, method,
+        carray(out_p, (n_rows, N_OUT_COLS)), final_row != 0, carray(W_p, 1)[0])
+    ret[0] = k
+    ret[1] = rows
+    return status
+
+
+def _loop_generic(P_p, tcode, tpar_p, n_tpar, road_p, n_road, fric_p, n_fric, sw_p, drv_p, brk_p,
+                  vt_p, cp_p, n_cp, cmem_p, n_mem, x0_p, dt, n_steps, every, method, out_p, n_rows,
+                  final_row, W_p, ret_p):
+    """The C entry point (:data:`LOOP_SIGNATURE`) of :func:`integrate_into_generic`."""
+    ret = carray(ret_p, 2)
+    status, k, rows = integrate_into_generic(
+        carray(P_p, 1)[0], tcode, carray(tpar_p, n_tpar), carray(road_p, n_road),
+        carray(fric_p, n_fric), carray(sw_p, n_steps + 1), carray(drv_p, n_steps + 1),
+        carray(brk_p, n_steps + 1), carray(vt_p, n_steps + 1), carray(cp_p, n_cp),
+        carray(cmem_p, n_mem), carray(x0_p, N_STATE), dt, n_steps, every, method,
+        carray(out_p, (n_rows, N_OUT_COLS)), final_row != 0, carray(W_p, 1)[0])
+    ret[0] = k
+    ret[1] = rows
+    return status
+
+
+_LOOP_PY = {FAMILY_PLAIN: _loop_plain, FAMILY_MF: _loop_mf, FAMILY_GENERIC: _loop_generic}
+_LOOP_C: dict = {}  # family -> its compiled cfunc (kept alive: the batch holds its address)
+_LOOP_LOCK = threading.Lock()
+
+
+def loop_cfunc(tfam):
+    """The compiled step loop of tire family ``tfam`` (a numba ``cfunc``, compiled on first use
+    and cached on disk like the rest)."""
+    tfam = int(tfam)
+    f = _LOOP_C.get(tfam)
+    if f is None:
+        with _LOOP_LOCK:
+            f = _LOOP_C.get(tfam)
+            if f is None:
+                f = cfunc(LOOP_SIGNATURE, cache=True, error_model="numpy",
+                          fastmath=FAST)(_LOOP_PY[tfam])
+                _LOOP_C[tfam] = f
+    return f
+
+
+@njit(parallel=True, cache=True, nogil=True)
 def _run_batch(loop, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps,
                every, method, final_row, sel, out_sel, status, kstop, nrows, chunk):
-    """Runs in chunks of ``chunk`` across the threads (``prange``); each chunk allocates its
+    """Runs in chunks of ``chunk`` across the threads (``prange``), each by a call of the
+    family's step loop at address ``loop`` (:func:`loop_cfunc`); each chunk allocates its
     working memory once (output rows, controller memory, working record) and reuses it for its
     runs; every run writes only its own rows of ``out_sel`` (the columns ``sel`` of the output
     row; NaN after a stop), ``status``, ``kstop`` and ``nrows``. ``SW``, ``DRV``, ``BRK`` and
@@ -354,50 +460,28 @@ def _run_batch(loop, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, d
         out = np.empty((n_rows, N_OUT_COLS))
         cmem = np.empty(n_mem)
         W = np.empty(1, WORK_DTYPE)  # the loop sets what it reads
+        ret = np.zeros(2, dtype=np.int64)
         for j in range(c * chunk, min(n_runs, (c + 1) * chunk)):
             cmem[:] = 0.0
             js = j if SW.shape[0] > 1 else 0
             jd = j if DRV.shape[0] > 1 else 0
             jb = j if BRK.shape[0] > 1 else 0
             jv = j if VT.shape[0] > 1 else 0
-            st, k, rows = loop(P[j], int(TC[j]), TPAR[j], road, fric, SW[js], DRV[jd], BRK[jb],
-                               VT[jv], CP[j], cmem, X0[j], dt, n_steps, every, method, out,
-                               final_row, W[0])
+            st = call_c(loop, (P[j:j + 1], TC[j], TPAR[j], TPAR.shape[1], road, road.size,
+                               fric, fric.size, SW[js], DRV[jd], BRK[jb], VT[jv], CP[j],
+                               CP.shape[1], cmem, n_mem, X0[j], dt, n_steps, every, method, out,
+                               n_rows, final_row, W, ret))
             status[j] = st
-            kstop[j] = k
+            kstop[j] = ret[0]
+            rows = ret[1]
             nrows[j] = rows
             for r in range(n_rows):
                 for q in range(sel.size):
                     out_sel[j, r, q] = out[r, sel[q]] if r < rows else np.nan
 
 
-@njit(parallel=True, cache=True, nogil=True)
-def run_batch_plain(P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps,
-                    every, method, final_row, sel, out_sel, status, kstop, nrows, chunk):
-    """The runs of the plain tire family (Dugoff, linear, brush): :func:`_run_batch`."""
-    _run_batch(integrate_into_plain, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0,
-               dt, n_steps, every, method, final_row, sel, out_sel, status, kstop, nrows, chunk)
-
-
-@njit(parallel=True, cache=True, nogil=True)
-def run_batch_mf(P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps, every,
-                 method, final_row, sel, out_sel, status, kstop, nrows, chunk):
-    """The runs of Magic Formula property files on all four wheels: :func:`_run_batch`."""
-    _run_batch(integrate_into_mf, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt,
-               n_steps, every, method, final_row, sel, out_sel, status, kstop, nrows, chunk)
-
-
-@njit(parallel=True, cache=True, nogil=True)
-def run_batch_generic(P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps,
-                      every, method, final_row, sel, out_sel, status, kstop, nrows, chunk):
-    """The runs of any tire model (the tire registry's dispatch): :func:`_run_batch`."""
-    _run_batch(integrate_into_generic, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0,
-               dt, n_steps, every, method, final_row, sel, out_sel, status, kstop, nrows, chunk)
-
-
-#: The compiled runs of each tire family (:mod:`vehdyn.full_vehicle.tire_set`).
-RUN_BATCH = {FAMILY_PLAIN: run_batch_plain, FAMILY_MF: run_batch_mf,
-             FAMILY_GENERIC: run_batch_generic}
+#: The compiled batch (every tire family: the family's loop is an argument).
+RUN_BATCH = _run_batch
 
 
 def run_batch(P, tfam, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps,
@@ -414,13 +498,23 @@ def run_batch(P, tfam, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt
                     ("nrows", nrows)):
         if not a.flags.c_contiguous:
             raise ValueError(f"run_batch: {name} must be C-contiguous (written in place)")
-    # every input C-contiguous: one compiled specialisation of the loop, whatever the caller
-    # passes (two specialisations may round differently in the last bit)
+    # the loop reads the arrays through their data pointers: C layout and float64 (one
+    # compiled batch, whatever the caller passes), the shapes checked here
     c = np.ascontiguousarray
-    RUN_BATCH[int(tfam)](c(P), c(TC, dtype=np.int64), c(TPAR, dtype=np.float64), c(road),
-                         c(fric), c(SW), c(DRV), c(BRK), c(VT), c(CP), int(n_mem), c(X0),
-                         float(dt), int(n_steps), int(every), int(method), bool(final_row),
-                         c(sel, dtype=np.int64), out_sel, status, kstop, nrows, int(chunk))
+    f = partial(np.ascontiguousarray, dtype=np.float64)
+    if np.asarray(P).dtype != PARAM_DTYPE or np.ndim(P) != 1:
+        raise ValueError("run_batch: P must be a 1-D array of PARAM_DTYPE records")
+    for name, a, width in (("X0", X0, N_STATE), ("TPAR", TPAR, None), ("SW", SW, n_steps + 1),
+                           ("DRV", DRV, n_steps + 1), ("BRK", BRK, n_steps + 1),
+                           ("VT", VT, n_steps + 1), ("CP", CP, None)):
+        if np.ndim(a) != 2 or (width is not None and np.shape(a)[1] < width):
+            raise ValueError(f"run_batch: {name} must be 2-D with at least {width} columns, "
+                             f"got shape {np.shape(a)}")
+    loop = loop_cfunc(tfam).address
+    _run_batch(loop, c(P), c(TC, dtype=np.int64), f(TPAR), f(road).ravel(), f(fric).ravel(),
+               f(SW), f(DRV), f(BRK), f(VT), f(CP), max(int(n_mem), 1), f(X0), float(dt),
+               int(n_steps), int(every), int(method), int(bool(final_row)),
+               c(sel, dtype=np.int64), out_sel, status, kstop, nrows, int(chunk))
     return nrows
 
 
@@ -447,11 +541,9 @@ def integrate(P, tfam, tcode, tpar, road, fric, sw_open, drive, brake, vtarget, 
     stopped (``out`` needs a spare row). ``status`` is 0 or a ``STATUS_*`` code with ``k`` the
     step at which the run stopped; ``rows`` the number of rows written.
 
-    The run goes through the compiled batch of its tire family as a batch of one (``cmem``
-    gives the controller memory's size; it starts zeroed). Calling the family's loop directly
-    would compile faster (38 s instead of 58 s of CPU for a first simulate) but gave results
-    that differed from the batch's in the last bit depending on what the process had compiled
-    before (the Dask tests caught it): one machine code for every run keeps the bits equal.
+    The run goes through the compiled batch as a batch of one (``cmem`` gives the controller
+    memory's size; it starts zeroed), hence through the one compiled copy of its family's
+    loop (:func:`loop_cfunc`) that every batch calls: the same bits as in any batch.
     """
     if not out.flags.c_contiguous:
         raise ValueError("integrate: out must be C-contiguous (written in place)")
