@@ -24,7 +24,8 @@ in earth-fixed coordinates with sympy.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ._jit import fast_inline
 
 __all__ = [
     "body_mass_matrix_entries",
@@ -35,7 +36,7 @@ __all__ = [
 ]
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def body_mass_matrix_entries(m, ms, h, xr, ixx_axis, iyy, iz, ixz, sphi, cphi):
     """The non-zero entries of the body mass matrix in the order ``(u, v, w, p, q, r)``.
 
@@ -50,7 +51,7 @@ def body_mass_matrix_entries(m, ms, h, xr, ixx_axis, iyy, iz, ixz, sphi, cphi):
             iyy, iz + msh * h * sphi * sphi)
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def body_velocity_terms(m, ms, h, xr, u, v, p, r, sphi, cphi):
     """Velocity terms ``c(nu, phi)`` of ``M dnu/dt + c = Q``, order ``(u, v, w, p, q, r)`` [N, N m].
 
@@ -69,7 +70,7 @@ def body_velocity_terms(m, ms, h, xr, u, v, p, r, sphi, cphi):
     return c_u, c_v, c_w, c_p, 0.0, c_r
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def body_accelerations(m_uu, m_ur, m_vv, m_vp, m_ww, m_wp, m_pp, m_pr, m_qq, m_rr,
                        b_u, b_v, b_w, b_p, b_q, b_r):
     """Solve ``M dnu/dt = b`` (``b = Q - c``) for ``(du, dv, dw, dp, dq, dr)``.
@@ -108,7 +109,7 @@ def mass_matrix(m, ms, h, xr, ixx_axis, iyy, iz, ixz, phi=0.0) -> np.ndarray:
     return M
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def aerodynamic_body_moments(fx, fy, fz, h_cp, h_roll_axis, h_sprung, sphi, cphi):
     """Roll moment about the roll axis and pitch moment about the sprung CG [N m] of the
     aerodynamic forces (vehicle axes) acting at the centre of pressure ``h_cp`` above ground.

@@ -13,7 +13,7 @@ Body points move with the heave ``z`` of the roll-axis point under the sprung CG
 
 from __future__ import annotations
 
-from numba import njit
+from ._jit import fast_inline
 
 __all__ = [
     "body_point_height",
@@ -30,7 +30,7 @@ __all__ = [
 ]
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def body_point_height(z, x, y, sphi, sth):
     """Vertical displacement [m] of the body point ``x`` ahead of the sprung CG and ``y`` left
     of the centre line: ``z + y sin(phi) - x sin(theta)`` (roll about the roll axis, pitch
@@ -38,13 +38,13 @@ def body_point_height(z, x, y, sphi, sth):
     return z + y * sphi - x * sth
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def body_point_velocity(w, p, q, x, y, cphi, cth):
     """Vertical velocity [m/s] of that body point: ``w + y cos(phi) p - x cos(theta) q``."""
     return w + y * cphi * p - x * cth * q
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def independent_suspension_force(preload, k, c, motion_ratio, travel, travel_rate):
     """Vertical force [N] between body and wheel of an independent suspension.
 
@@ -59,7 +59,7 @@ def independent_suspension_force(preload, k, c, motion_ratio, travel, travel_rat
     return motion_ratio * (preload + motion_ratio * (k * travel + c * travel_rate))
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def beam_axle_spring_forces(preload_l, preload_r, k, c, spring_half, track, zb_l, zb_r,
                             vb_l, vb_r, zu_l, zu_r, vu_l, vu_r):
     """Forces of a beam axle's two springs and dampers and what reaches its wheels.
@@ -86,14 +86,14 @@ def beam_axle_spring_forces(preload_l, preload_r, k, c, spring_half, track, zb_l
     return f_l, f_r, -(f_l * wo + f_r * wt), -(f_l * wt + f_r * wo)
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def axle_roll_angle(zu_l, zu_r, inv_track):
     """Roll angle [rad] of an axle from its wheels' heights: ``(z_ul - z_ur) / t`` (ISO roll:
     right side down positive; ``inv_track = 1/t``)."""
     return (zu_l - zu_r) * inv_track
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def antiroll_bar_moment(stiffness, phi, axle_roll):
     """Roll moment [N m] of an anti-roll bar on the body: ``-K (phi - phi_axle)``.
 
@@ -104,7 +104,7 @@ def antiroll_bar_moment(stiffness, phi, axle_roll):
     return -stiffness * (phi - axle_roll)
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def link_vertical_forces(beam, fy_l, fy_r, mu_l, mu_r, link_ratio, unsprung_ratio, ay):
     """Vertical link forces [N] on the two wheels of an axle (up positive) from the lateral
     tire forces and the unsprung masses' lateral inertia (slides, Dynamic Wheel Loads:
@@ -128,7 +128,7 @@ def link_vertical_forces(beam, fy_l, fy_r, mu_l, mu_r, link_ratio, unsprung_rati
     return g_l, -g_r
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def wheel_camber_independent(phi, side, static_camber, camber_gain, jounce, road_roll):
     """Inclination angle [rad] of a wheel on an independent suspension, ISO-W sense (positive
     when the wheel's top leans to the right, -y, so that the camber thrust of a tire at
@@ -144,7 +144,7 @@ def wheel_camber_independent(phi, side, static_camber, camber_gain, jounce, road
     return phi - side * (static_camber + camber_gain * jounce) - road_roll
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def wheel_camber_beam(axle_roll, side, static_camber, road_roll):
     """Inclination angle [rad] of a wheel on a beam axle, ISO-W sense: the axle's roll
     ``(z_ul - z_ur)/t`` (its wheels stay square to it) plus the static camber (top outward
@@ -152,7 +152,7 @@ def wheel_camber_beam(axle_roll, side, static_camber, road_roll):
     return axle_roll - side * static_camber - road_roll
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def unsprung_acceleration(tire_load, suspension_force, link_force, mass, inv_mass, gz):
     """Vertical acceleration [m/s^2] of an unsprung mass: tire load, the suspension's
     generalised force on it (springs, dampers, anti-roll bar; down negative), the link force
@@ -160,7 +160,7 @@ def unsprung_acceleration(tire_load, suspension_force, link_force, mass, inv_mas
     return (tire_load + suspension_force + link_force + mass * gz) * inv_mass
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def tire_normal_load(stiffness, damping, deflection, deflection_rate):
     """Tire load [N] from its vertical spring and damper, which cannot pull:
     ``max(0, k_t d + c_t dd/dt)`` for ``d > 0``, 0 when the tire is off the ground."""

@@ -20,6 +20,7 @@ from numba import njit
 from .._polymath import fast_atan, fast_sincos
 from ..road.friction import friction_at
 from ._intrinsics import data_pointer, smooth_sign4
+from ._jit import FAST
 from .body import (
     aerodynamic_body_moments,
     body_accelerations,
@@ -121,14 +122,7 @@ from .tire_set import FAMILY_GENERIC, FAMILY_MF, FAMILY_PLAIN, tire_set_forces
 
 __all__ = ["rhs", "steer_inputs", "kinematic_outputs", "WORK_DTYPE", "derivative"]
 
-# fast-math flags of the hot kernels: no "nnan"/"ninf", so NaN and infinity stay detectable;
-# no "reassoc" (it reorders sums). "contract" (fused multiply-add) and "arcp" (1/m hoisted out
-# of the step loop) make the result depend on the context the code is optimised in: the same
-# source inlined into two callers may round differently in the last bit. The step loop is
-# therefore compiled once, into one C entry point that every run calls (loop.py), so that a
-# run gives the same bits alone, in a batch, in this process or in one that loaded numba's
-# cache (a Dask worker).
-FAST = {"arcp", "nsz", "contract"}
+# the fast-math flags of the hot code: see _jit.py
 
 _N_MEAS_MAX = 64  # room for the controller's measurement vector
 _N_OUT_MAX = 8

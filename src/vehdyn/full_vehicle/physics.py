@@ -12,6 +12,7 @@ import math
 from numba import njit
 
 from .._polymath import fast_atan2
+from ._jit import fast_inline
 
 __all__ = [
     "ackermann_angles",
@@ -147,7 +148,7 @@ def low_speed_weight(speed, v_low):
     return 0.5 * (1.0 + math.cos(math.pi * s / v_low))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@fast_inline
 def sliding_deflection_release(slip, slip_velocity, slip_limit, weight, rate):
     """Extra rate [1/s] of a transient slip that releases, at low speed, the part of the
     tire's deflection beyond the sliding limit once the contact moves back.
@@ -228,7 +229,7 @@ def road_height(road, row, x0, dx, n, x):
     return z0 + f * (z1 - z0), (z1 - z0) / dx
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@fast_inline
 def transient_slip_rate(slip_velocity, vx, slip, inv_sigma):
     """Rate of a transient (relaxation-length) slip: ``(V_s - |V_x| s) / sigma`` [1/s], with
     ``inv_sigma = 1 / sigma`` [1/m] the reciprocal of the relaxation length (precomputed: the
@@ -243,14 +244,14 @@ def transient_slip_rate(slip_velocity, vx, slip, inv_sigma):
     return (slip_velocity - abs(vx) * slip) * inv_sigma
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def wheel_centre_velocity(u, v, r, x, y):
     """Horizontal velocity [m/s] of the wheel at ``(x, y)`` from the CG, vehicle axes:
     ``(u - r y, v + r x)`` (rigid chassis frame)."""
     return u - r * y, v + r * x
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def wheel_frame_velocity(vx, vy, cos_d, sin_d):
     """The contact patch's velocity ``(V_x, V_y)`` [m/s] in the wheel frame of a wheel steered
     by ``delta`` (given by its cosine and sine): the vehicle-frame velocity rotated by
@@ -258,7 +259,7 @@ def wheel_frame_velocity(vx, vy, cos_d, sin_d):
     return vx * cos_d + vy * sin_d, -vx * sin_d + vy * cos_d
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def speed_driver_torques(v_target, a_target, u, integral, mass, kp, ki, drag_factor,
                          rolling_resistance, gx, gz, radius, brake_scripted):
     """Drive and brake torques [N m] of the speed-holding driver and its integral's rate.
@@ -278,7 +279,7 @@ def speed_driver_torques(v_target, a_target, u, integral, mass, kp, ki, drag_fac
     return 0.0, brake_scripted - t_cmd, err
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def limit_torques(t_drive, t_brake, omega_drive, max_drive, max_power, max_brake):
     """Drive and brake torques within the driveline's limits: drive torque at most
     ``max_drive`` and ``max_power / omega`` (above 1 rad/s), brake torque at most
@@ -300,7 +301,7 @@ def limit_torques(t_drive, t_brake, omega_drive, max_drive, max_power, max_brake
     return t_drive, t_brake, saturated
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def low_speed_slip_damping(fz, static_load, damping_x, damping_y, slip_velocity_x, vy,
                            weight):
     """Extra tire forces ``(dF_x, dF_y)`` [N] of the low-speed damping of the transient slips
@@ -311,7 +312,7 @@ def low_speed_slip_damping(fz, static_load, damping_x, damping_y, slip_velocity_
     return sc * damping_x * slip_velocity_x, -sc * damping_y * vy
 
 
-@njit(cache=True, inline="always")
+@fast_inline
 def wheel_spin_acceleration(t_drive, t_brake, fx, fz, loaded_radius, rolling_resistance,
                             spin_sign, inertia, inv_inertia, omega, hold_time):
     """Spin acceleration [rad/s^2] of a wheel: ``I dOmega/dt = T_d - T_b - f_r F_z R sgn - F_x R``

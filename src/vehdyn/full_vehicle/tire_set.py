@@ -26,9 +26,11 @@ from numba.core.errors import TypingError
 from numba.extending import overload
 
 from ..tires import from_spec
+from ..tires._switch import code_switch
 from ..tires.kernels import (
     _INLINE4,
     LANES,
+    WHEEL_LOOP_PARAMS,
     WHEELSET_MF,
     WHEELSET_ONE,
     _atan_entry,
@@ -38,6 +40,7 @@ from ..tires.kernels import (
     tire_forces4,
 )
 from ..tires.mf_kernels import mf_forces4
+from ._jit import FAST
 
 __all__ = ["FAMILY_PLAIN", "FAMILY_MF", "FAMILY_GENERIC", "pack_tire_set", "tire_set_forces"]
 
@@ -65,24 +68,16 @@ def pack_tire_set(vehicle) -> tuple[int, int, np.ndarray]:
     return fam, int(code), np.ascontiguousarray(params, dtype=np.float64)
 
 
-def _plain_chain(items):
-    """The one-model loops of the plain family, chosen by the wheel-set code (a chain of
-    closures numba inlines); NaN forces for a code outside the family (never packed so)."""
-    if not items:
-        @njit(inline="always")
-        def _none(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz):
-            for i in range(LANES):
-                fx[i] = fy[i] = mz[i] = math.nan
-        return _none
-    (wcode, loop), rest = items[0], _plain_chain(items[1:])
+@njit(inline="always")
+def _nan_set(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz):
+    for i in range(LANES):
+        fx[i] = fy[i] = mz[i] = math.nan
 
-    @njit(inline="always")
-    def _link(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz):
-        if code == wcode:
-            loop(params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz)
-        else:
-            rest(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz)
-    return _link
+
+def _plain_chain(items):
+    """The one-model loops of the plain family, chosen by the wheel-set code (one flat
+    switch); NaN forces for a code outside the family (never packed so)."""
+    return code_switch("plain_tire_set", items, WHEEL_LOOP_PARAMS, _nan_set, returns=False)
 
 
 _PLAIN_SET = _plain_chain([(WHEELSET_ONE + e.code,
@@ -112,7 +107,11 @@ def tire_set_forces(family, code, params, fz, tan_alpha, kappa, gamma, vx, mu, f
     tire_forces4(code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy, mz)
 
 
-@overload(tire_set_forces, inline="always")
+# The family's implementation is compiled on its own (once per family; inlined at numba's IR
+# level, numba copied and re-typed it five times in typing the loop, about a quarter of the
+# first compile) and inlined by LLVM (forceinline).
+@overload(tire_set_forces, jit_options={"forceinline": True, "error_model": "numpy",
+                                        "fastmath": FAST})
 def _tire_set_forces_overload(family, code, params, fz, tan_alpha, kappa, gamma, vx, mu, fx, fy,
                               mz):
     if not isinstance(family, types.IntegerLiteral):

@@ -43,6 +43,7 @@ from numba import njit
 from .._polymath import fast_atan
 from ..errors import ParameterError
 from . import mf_params as _P
+from ._switch import code_switch
 from .combined import ellipse_limit_scalar
 from .mf_kernels import mf_forces4, pack_soa
 from .registry import check_kernel, code_of, plain_entries
@@ -102,22 +103,16 @@ def _resolve(entry, attr):
     return njit(inline="always", **opts)(kern.py_func)
 
 
-def _chain(items):
-    """``f(code, p, fz, a, kappa, gamma, vx, mu)`` calling ``items[i][1]`` for the code
-    ``items[i][0]`` (a chain of closures: direct calls numba inlines), NaN for other codes."""
-    if not items:
-        @njit(inline="always")
-        def _none(code, p, fz, a, kappa, gamma, vx, mu):
-            return _NAN, _NAN, _NAN
-        return _none
-    (code, kern), rest = items[0], _chain(items[1:])
+@njit(inline="always")
+def _nan3(code, p, fz, a, kappa, gamma, vx, mu):
+    return _NAN, _NAN, _NAN
 
-    @njit(inline="always")
-    def _link(c, p, fz, a, kappa, gamma, vx, mu):
-        if c == code:
-            return kern(p, fz, a, kappa, gamma, vx, mu)
-        return rest(c, p, fz, a, kappa, gamma, vx, mu)
-    return _link
+
+def _chain(name, items):
+    """``f(code, p, fz, a, kappa, gamma, vx, mu)`` calling ``items[i][1]`` for the code
+    ``items[i][0]`` (one flat switch, :func:`~vehdyn.tires._switch.code_switch`), NaN for
+    other codes."""
+    return code_switch(name, items, ("p", "fz", "a", "kappa", "gamma", "vx", "mu"), _nan3)
 
 
 def _atan_entry(kern):
@@ -131,11 +126,12 @@ def _atan_entry(kern):
 _PLAIN = plain_entries()
 _INLINE4 = tuple(e for e in _PLAIN if e.inline4)
 # exact kernels (alpha entry), polynomial-math kernels where registered, tan(alpha) entries
-_EXACT = _chain([(e.code, _resolve(e, "kernel")) for e in _PLAIN])
-_FAST = _chain([(e.code, _resolve(e, "kernel_fast") or _resolve(e, "kernel")) for e in _PLAIN])
-_TAN = _chain([(e.code, _resolve(e, "kernel_tan")
-                or _atan_entry(_resolve(e, "kernel_fast") or _resolve(e, "kernel")))
-               for e in _PLAIN])
+_EXACT = _chain("exact_kernel", [(e.code, _resolve(e, "kernel")) for e in _PLAIN])
+_FAST = _chain("fast_kernel", [(e.code, _resolve(e, "kernel_fast") or _resolve(e, "kernel"))
+                               for e in _PLAIN])
+_TAN = _chain("tan_kernel", [(e.code, _resolve(e, "kernel_tan")
+                              or _atan_entry(_resolve(e, "kernel_fast") or _resolve(e, "kernel")))
+                             for e in _PLAIN])
 
 
 @njit(inline="always")
@@ -203,27 +199,25 @@ def _one_model_loop(kern):
     return _loop
 
 
+@njit(inline="always")
+def _generic_loop(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz):
+    """The four wheels, each through the registry's dispatch (any wheel-set code)."""
+    for i in range(LANES):
+        c = int(params[3 * i])
+        q = contiguous_view(params, int(params[3 * i + 1]), int(params[3 * i + 2]))
+        fx[i], fy[i], mz[i] = tire_forces_kernel_tan(c, q, fz[i], ta[i], kappa[i], gamma[i],
+                                                     vx[i], mu[i])
+
+
+#: The parameters of a four-wheel loop after its code.
+WHEEL_LOOP_PARAMS = ("params", "fz", "ta", "kappa", "gamma", "vx", "mu", "fx", "fy", "mz")
+
+
 def _loop_chain(items):
     """``f(code, params, ...)`` running the loop of ``items[i][1]`` for wheel-set code
     ``items[i][0]``; the generic per-wheel loop for any other code."""
-    if not items:
-        @njit(inline="always")
-        def _generic(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz):
-            for i in range(LANES):
-                c = int(params[3 * i])
-                q = contiguous_view(params, int(params[3 * i + 1]), int(params[3 * i + 2]))
-                fx[i], fy[i], mz[i] = tire_forces_kernel_tan(c, q, fz[i], ta[i], kappa[i],
-                                                             gamma[i], vx[i], mu[i])
-        return _generic
-    (wcode, loop), rest = items[0], _loop_chain(items[1:])
-
-    @njit(inline="always")
-    def _link(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz):
-        if code == wcode:
-            loop(params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz)
-        else:
-            rest(code, params, fz, ta, kappa, gamma, vx, mu, fx, fy, mz)
-    return _link
+    return code_switch("wheel_set_loops", items, WHEEL_LOOP_PARAMS, _generic_loop,
+                       returns=False)
 
 
 _LOOPS = _loop_chain([(WHEELSET_ONE + e.code,
