@@ -85,6 +85,10 @@ def to_si(value: Any, unit: str | None = None, *, field: str = "value") -> float
         if not math.isfinite(bare):
             raise ParameterError(field, value, "must be a finite number (not NaN or infinite)")
         return bare
+    try:  # a text seen before (a study packs the same parameters for every run): its value
+        return _parsed(text, unit)
+    except _NotParsed:
+        pass
     ureg = registry()
     import pint
 
@@ -121,6 +125,31 @@ def to_si(value: Any, unit: str | None = None, *, field: str = "value") -> float
         mag = float(q.to_base_units().magnitude)
     if not math.isfinite(mag):
         raise ParameterError(field, value, "must be a finite quantity (not NaN or infinite)")
+    return mag
+
+
+class _NotParsed(Exception):
+    """:func:`_parsed` could not convert the text (the caller parses it again and says why)."""
+
+
+@lru_cache(maxsize=4096)
+def _parsed(text: str, unit: str | None) -> float:
+    """The SI value of the quantity ``text`` (in ``unit``'s SI unit when given), memoised:
+    parsing with pint costs about 3 ms. Raises :class:`_NotParsed` for anything
+    :func:`to_si` would refuse (it then parses the text itself to name the field)."""
+    import pint
+
+    ureg = registry()
+    try:
+        q = ureg.Quantity(text)
+        if not isinstance(q, ureg.Quantity):
+            raise _NotParsed
+        mag = float(q.to(_si_unit(unit)).magnitude if unit is not None
+                    else q.to_base_units().magnitude)
+    except (_NotParsed, pint.errors.PintError, Exception):
+        raise _NotParsed from None
+    if not math.isfinite(mag):
+        raise _NotParsed
     return mag
 
 
