@@ -5,9 +5,11 @@ Prints, after compilation, for the thesis-sedan (petrol) and its electric varian
 
 - the wall time of one backward-model WLTC run (``cycle_energy`` on a prebuilt car and the
   loaded cycle, 0.1 s resampling; best of N) - goal < 10 ms;
-- the real-time factor of the 14-dof model following the WLTC (1800 s at 1 ms steps, RK4,
-  output every 10 ms; the compiled loop alone and the whole ``forward_run``; best of N)
-  - goal >= 1000x real time;
+- the real-time factor of the 14-dof model following the WLTC (1800 s at 1 ms steps,
+  output every 10 ms; the compiled loop alone and the whole ``forward_run``; best of N) with
+  its default integrator (RK4) - goal >= 1000x real time - and, for comparison, with
+  semi-implicit Euler (faster, but its largest speed error is printed: it exceeds the
+  0.1 m/s that the tests ask of the default);
 - the wall time of a 0-100 km/h full-load run (1 ms steps).
 
 Every figure is printed with ``os.getloadavg()`` (1-minute load average): other processes on
@@ -62,17 +64,20 @@ def main() -> None:
         t_sim = accelerate(car, 0.0, 100 / 3.6).elapsed
         print(f"{name}: 0-100 km/h run {t * 1e3:.2f} ms ({t_sim:.2f} s simulated); {_load()}",
               flush=True)
-        fw = forward_run(veh, wltc)  # compile / load the cache
-        loop = total = math.inf
-        for _ in range(max(1, args.repeats // 2)):
-            t0 = time.perf_counter()
-            fw = forward_run(veh, wltc)
-            total = min(total, time.perf_counter() - t0)
-            loop = min(loop, fw.wall_time)
-        print(f"{name}: 14-dof forward WLTC 3b: loop {fw.duration / loop:.0f}x real time, "
-              f"whole run {fw.duration / total:.0f}x (goal >= 1000x); tractive energy "
-              f"{fw.traction_energy / 1e6:.3f} MJ vs backward {e.traction_energy / 1e6:.3f} MJ; "
-              f"{_load()}", flush=True)
+        for integ in ("rk4", "semi_implicit_euler"):
+            fw = forward_run(veh, wltc, integrator=integ)  # compile / load the cache
+            loop = total = math.inf
+            for _ in range(max(1, args.repeats // 2)):
+                t0 = time.perf_counter()
+                fw = forward_run(veh, wltc, integrator=integ)
+                total = min(total, time.perf_counter() - t0)
+                loop = min(loop, fw.wall_time)
+            label = "default, RK4" if integ == "rk4" else "semi-implicit Euler"
+            print(f"{name}: 14-dof forward WLTC 3b ({label}): loop {fw.duration / loop:.0f}x "
+                  f"real time, whole run {fw.duration / total:.0f}x (goal >= 1000x); tractive "
+                  f"energy {fw.traction_energy / 1e6:.3f} MJ vs backward "
+                  f"{e.traction_energy / 1e6:.3f} MJ, largest speed error "
+                  f"{fw.max_speed_error:.2f} m/s; {_load()}", flush=True)
 
 
 if __name__ == "__main__":

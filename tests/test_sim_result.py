@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 
 import vehdyn as vd
+from vehdyn.errors import ParameterError
 from vehdyn.sim import SimResult
 
 
@@ -107,3 +108,20 @@ def test_bicycle_step_final_yaw_rate_is_the_closed_form_gain():
     bike = vd.handling.Bicycle(mass=1400, yaw_inertia=1750, a=1.42, b=1.03, cf=60e3, cr=100e3)
     res = bike.simulate(speed=25.0, steer=vd.maneuvers.step(amplitude=0.02), t_end=6.0)
     assert res["yaw_rate"].iloc[-1] == pytest.approx(bike.yaw_rate_gain(25.0) * 0.02, rel=1e-4)
+
+
+def test_from_array_equals_the_column_dict_and_shares_the_block():
+    t = np.array([0.0, 0.1, 0.2])
+    values = np.arange(6.0).reshape(3, 2)
+    units = {"a": "m", "b": "rad"}
+    fast = SimResult.from_array(t, values, ["a", "b"], units, {"k": 1})
+    slow = SimResult(t, {"a": values[:, 0], "b": values[:, 1]}, units, {"k": 1})
+    pd.testing.assert_frame_equal(fast.frame, slow.frame)
+    assert fast.unit("b") == "rad" and fast.meta["k"] == 1
+    assert np.shares_memory(fast.array("a"), values)  # no copy of the rows
+    with pytest.raises(ParameterError, match="values"):
+        SimResult.from_array(t, values[:2], ["a", "b"], units)
+    with pytest.raises(ParameterError, match="values"):
+        SimResult.from_array(t, values.astype(np.float32), ["a", "b"], units)
+    with pytest.raises(ParameterError, match="units"):
+        SimResult.from_array(t, values, ["a", "c"], units)

@@ -338,15 +338,17 @@ def _input_array(u, t, name, cache=None):
 def _result(out: np.ndarray, rows: int, scn: Scenario, meta_extra: dict) -> SimResult:
     cols = output_columns()
     data = out[:rows]
-    frame = {name: data[:, j] for j, (name, _u) in enumerate(cols) if name != "time"}
-    units = {name: u for name, u in cols if name != "time"}
+    if cols[0][0] != "time":
+        raise RuntimeError("full_vehicle: the first output column must be the time")
+    names = [name for name, _u in cols[1:]]
+    units = {name: u for name, u in cols[1:]}
     meta = {
         "model": "vehdyn.full_vehicle (14 dof)",
         "scenario": scn.describe(),
         "vehicle": scn.vehicle.to_dict(),
         **meta_extra,
     }
-    return SimResult(data[:, 0], frame, units, meta)
+    return SimResult.from_array(data[:, 0], data[:, 1:], names, units, meta)
 
 
 def simulate(scenario: Scenario, controller=None, *, state0=None) -> SimResult:

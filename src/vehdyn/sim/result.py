@@ -71,9 +71,36 @@ class SimResult:
                 raise ParameterError(f"data[{k!r}]", a.shape, f"must have shape {t.shape}")
             cols[k] = a
         self.frame = pd.DataFrame(cols, index=pd.Index(t, name="time"))
+        self._finish(units, meta)
+
+    @classmethod
+    def from_array(cls, time, values: np.ndarray, columns: Sequence[str],
+                   units: Mapping[str, str] | None = None,
+                   meta: Mapping[str, Any] | None = None) -> SimResult:
+        """A result over the 2-D float64 array ``values`` (one row per time, one column per
+        name in ``columns``), used as the frame's one block without a copy: a long run's
+        output becomes a result without copying its rows column by column (0.4 s for the
+        180 001 rows of a WLTC run). ``values`` must not be written afterwards."""
+        t = np.asarray(time, dtype=float)
+        if t.ndim != 1:
+            raise ParameterError("time", t.shape, "must be a 1-D array")
+        if t.size > 1 and np.any(np.diff(t) <= 0):
+            raise ParameterError("time", "non-increasing", "must be strictly increasing")
+        names = list(columns)
+        if (not isinstance(values, np.ndarray) or values.dtype != np.float64
+                or values.shape != (t.size, len(names))):
+            raise ParameterError("values", getattr(values, "shape", type(values).__name__),
+                                 f"must be a float64 array of shape {(t.size, len(names))}")
+        self = cls.__new__(cls)
+        self.frame = pd.DataFrame(values, columns=names, index=pd.Index(t, name="time"),
+                                  copy=False)
+        self._finish(units, meta)
+        return self
+
+    def _finish(self, units, meta) -> None:
         self.units: dict[str, str] = {"time": "s"}
         self.units.update(dict(units or {}))
-        missing = [c for c in cols if c not in self.units]
+        missing = [c for c in self.frame.columns if c not in self.units]
         if missing:
             raise ParameterError("units", missing, "every column needs a unit ('-' if none)")
         self.meta: dict[str, Any] = dict(meta or {})
