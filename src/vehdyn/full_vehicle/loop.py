@@ -484,6 +484,37 @@ def _run_batch(loop, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, d
 RUN_BATCH = _run_batch
 
 
+@njit(cache=True, nogil=True)
+def _run_one(loop, P, tcode, tpar, road, fric, sw, drv, brk, vt, cp, n_mem, x0, dt, n_steps,
+             every, method, final_row, out, ret):
+    """One run by a call of the family's step loop at address ``loop``, writing its rows
+    straight into ``out`` (NaN after the last row written); returns the status, the stop
+    step and the number of rows in ``ret``. The same loop as :func:`_run_batch` calls (the
+    same bits), without the parallel batch's compile (about 4 s) and copy of the rows."""
+    cmem = np.zeros(n_mem)
+    W = np.empty(1, WORK_DTYPE)  # the loop sets what it reads
+    st = call_c(loop, (P, tcode, tpar, tpar.size, road, road.size, fric, fric.size, sw, drv, brk,
+                       vt, cp, cp.size, cmem, n_mem, x0, dt, n_steps, every, method, out,
+                       out.shape[0], final_row, W, ret))
+    for r in range(ret[1], out.shape[0]):
+        for q in range(out.shape[1]):
+            out[r, q] = np.nan
+    return st
+
+
+def _check_inputs(who, P, X0, TPAR, SW, DRV, BRK, VT, CP, n_steps):
+    """The loop reads the arrays through their data pointers (C layout and float64 are made
+    by the callers): the record type and the shapes it relies on, checked here."""
+    if np.asarray(P).dtype != PARAM_DTYPE or np.ndim(P) != 1:
+        raise ValueError(f"{who}: P must be a 1-D array of PARAM_DTYPE records")
+    for name, a, width in (("X0", X0, N_STATE), ("TPAR", TPAR, None), ("SW", SW, n_steps + 1),
+                           ("DRV", DRV, n_steps + 1), ("BRK", BRK, n_steps + 1),
+                           ("VT", VT, n_steps + 1), ("CP", CP, None)):
+        if np.ndim(a) != 2 or (width is not None and np.shape(a)[1] < width):
+            raise ValueError(f"{who}: {name} must be 2-D with at least {width} columns, "
+                             f"got shape {np.shape(a)}")
+
+
 def run_batch(P, tfam, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps,
               every, method, sel, out_sel, status, kstop, chunk, *, final_row=False,
               nrows=None):
@@ -498,18 +529,9 @@ def run_batch(P, tfam, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt
                     ("nrows", nrows)):
         if not a.flags.c_contiguous:
             raise ValueError(f"run_batch: {name} must be C-contiguous (written in place)")
-    # the loop reads the arrays through their data pointers: C layout and float64 (one
-    # compiled batch, whatever the caller passes), the shapes checked here
+    _check_inputs("run_batch", P, X0, TPAR, SW, DRV, BRK, VT, CP, n_steps)
     c = np.ascontiguousarray
     f = partial(np.ascontiguousarray, dtype=np.float64)
-    if np.asarray(P).dtype != PARAM_DTYPE or np.ndim(P) != 1:
-        raise ValueError("run_batch: P must be a 1-D array of PARAM_DTYPE records")
-    for name, a, width in (("X0", X0, N_STATE), ("TPAR", TPAR, None), ("SW", SW, n_steps + 1),
-                           ("DRV", DRV, n_steps + 1), ("BRK", BRK, n_steps + 1),
-                           ("VT", VT, n_steps + 1), ("CP", CP, None)):
-        if np.ndim(a) != 2 or (width is not None and np.shape(a)[1] < width):
-            raise ValueError(f"run_batch: {name} must be 2-D with at least {width} columns, "
-                             f"got shape {np.shape(a)}")
     loop = loop_cfunc(tfam).address
     _run_batch(loop, c(P), c(TC, dtype=np.int64), f(TPAR), f(road).ravel(), f(fric).ravel(),
                f(SW), f(DRV), f(BRK), f(VT), f(CP), max(int(n_mem), 1), f(X0), float(dt),
@@ -541,22 +563,22 @@ def integrate(P, tfam, tcode, tpar, road, fric, sw_open, drive, brake, vtarget, 
     stopped (``out`` needs a spare row). ``status`` is 0 or a ``STATUS_*`` code with ``k`` the
     step at which the run stopped; ``rows`` the number of rows written.
 
-    The run goes through the compiled batch as a batch of one (``cmem`` gives the controller
-    memory's size; it starts zeroed), hence through the one compiled copy of its family's
-    loop (:func:`loop_cfunc`) that every batch calls: the same bits as in any batch.
+    The run calls the one compiled copy of its family's loop (:func:`loop_cfunc`) that every
+    batch calls, hence gives the same bits as in any batch (``cmem`` gives the controller
+    memory's size; it starts zeroed). Rows after the last one written are NaN.
     """
-    if not out.flags.c_contiguous:
-        raise ValueError("integrate: out must be C-contiguous (written in place)")
+    if not (isinstance(out, np.ndarray) and out.flags.c_contiguous and out.dtype == np.float64
+            and out.ndim == 2 and out.shape[1] == N_OUT_COLS):
+        raise ValueError(f"integrate: out must be a C-contiguous float64 array of "
+                         f"{N_OUT_COLS} columns (written in place)")
     one = np.asarray(P).reshape(1)
-    out3 = out.reshape(1, out.shape[0], out.shape[1])  # a view: the run writes into ``out``
-    status = np.zeros(1, dtype=np.int64)
-    kstop = np.zeros(1, dtype=np.int64)
-    nrows = run_batch(one, tfam, np.array([tcode], dtype=np.int64), tpar.reshape(1, -1), road,
-                      fric, sw_open.reshape(1, -1), drive.reshape(1, -1), brake.reshape(1, -1),
-                      vtarget.reshape(1, -1), cp.reshape(1, -1), max(np.asarray(cmem).size, 1),
-                      x0.reshape(1, -1), dt, n_steps, out_every, method, _ALL_COLUMNS, out3,
-                      status, kstop, 1, final_row=final_row)
-    return int(status[0]), int(kstop[0]), int(nrows[0])
-
-
-_ALL_COLUMNS = np.arange(N_OUT_COLS, dtype=np.int64)
+    f = partial(np.ascontiguousarray, dtype=np.float64)
+    rows2 = [f(a).reshape(1, -1) for a in (x0, tpar, sw_open, drive, brake, vtarget, cp)]
+    _check_inputs("integrate", one, *rows2, n_steps)
+    x0c, tparc, swc, drvc, brkc, vtc, cpc = (a[0] for a in rows2)
+    ret = np.zeros(2, dtype=np.int64)
+    st = _run_one(loop_cfunc(tfam).address, np.ascontiguousarray(one), int(tcode), tparc,
+                  f(road).ravel(), f(fric).ravel(), swc, drvc, brkc, vtc, cpc,
+                  max(np.asarray(cmem).size, 1), x0c, float(dt), int(n_steps), int(out_every),
+                  int(method), int(bool(final_row)), out, ret)
+    return int(st), int(ret[0]), int(ret[1])
