@@ -2,7 +2,8 @@
 
 Prints, after compilation, the real-time factor of a 10 s open-loop lane change at 80 km/h
 (1 ms steps) for RK4 and for semi-implicit Euler on one core (``numba.set_num_threads(1)``),
-with output every 10 ms and without output (one row at the start), best of N repeats; the
+with output every 10 ms and without output (one row at the start), best of at least N
+repeats and at least ``--min-seconds`` of them; the
 same at 2 ms steps with the accuracy cost; and the throughput of a batch of 1 000 runs with
 varied parameters (mass, cornering stiffness, speed) on all cores through
 ``vehdyn.full_vehicle.simulate_many`` for each integrator. Every figure is printed with
@@ -37,6 +38,11 @@ from vehdyn.full_vehicle.loop import integrate
 from vehdyn.full_vehicle.model import _setup
 from vehdyn.maneuvers import lane_change
 from vehdyn.tires.magic_formula import example_tir_path
+
+#: Each single-run figure is the best over at least this many seconds of repeats (and at
+#: least ``--repeats`` of them): 15 repeats of 4 ms were too short on this 2-vCPU machine,
+#: whose figures varied by up to 2x between such samples (``--min-seconds``).
+MIN_SECONDS = 5.0
 
 #: The tire models a vehicle file can name, as the benchmark car gets them on all four wheels.
 TIRE_MODELS = ("dugoff", "linear", "mf87", "brush", "tir")
@@ -76,7 +82,12 @@ def single_run(integrator: str, repeats: int = 15, dt: float = 1e-3,
     every = scn.output_every if output else scn.n_steps + 1
     out = np.zeros((scn.n_steps // scn.output_every + 2, L.N_OUT_COLS))
     best_loop = best_total = math.inf
-    for _ in range(repeats):
+    # at least ``repeats`` repeats and at least MIN_SECONDS of them: on a shared machine a
+    # neighbour's burst lasts longer than a few repeats of a few milliseconds
+    t_stop = time.perf_counter() + MIN_SECONDS
+    k = 0
+    while k < repeats or time.perf_counter() < t_stop:
+        k += 1
         t0 = time.perf_counter()
         integrate(*args, cmem.copy(), x0, scn.dt,
                   scn.n_steps, every, method, out, True)
@@ -119,10 +130,13 @@ def batch(n_runs: int, integrator: str, dt: float = 1e-3,
 
 
 def main() -> None:
+    global MIN_SECONDS
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=1000)
     ap.add_argument("--repeats", type=int, default=15)
+    ap.add_argument("--min-seconds", type=float, default=MIN_SECONDS)
     args = ap.parse_args()
+    MIN_SECONDS = args.min_seconds
     sim_t = 10.0
     n_threads = numba.config.NUMBA_NUM_THREADS
     print(f"vehdyn full vehicle (14 dof + 8 transient slips), numba {numba.__version__}, "
