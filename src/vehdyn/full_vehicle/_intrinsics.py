@@ -123,8 +123,9 @@ def call_c(typingctx, address, args):
 
     Arrays are passed as their data pointer, records and pointers as ``void*``, integers and
     booleans as int64, floats as double: the ``cfunc``'s signature must list the same C types
-    in the same order (:func:`c_signature` builds it). The callee is machine code of its own,
-    linked into nothing: every caller, in any process, runs the same instructions."""
+    in the same order (``LOOP_SIGNATURE`` of :mod:`vehdyn.full_vehicle.loop` for the step
+    loops). The callee is machine code of its own, linked into nothing: every caller, in any
+    process, runs the same instructions."""
     if not isinstance(address, types.Integer) or not isinstance(args, types.BaseTuple):
         return None
     c_types = [_c_arg_type(t) for t in args.types]
