@@ -52,12 +52,16 @@ def simulate_case(study, case, system) -> SimResult:
     res = simulate(scenario_for(study, case), controller=system)
     if "mu_front" in res:
         return res
-    data = {c: res.array(c) for c in res.columns}
-    data["mu_front"] = (0.5 * (res.array("mu_fl") + res.array("mu_fr")) if "mu_fl" in res
-                        else np.ones(len(res)))
+    # the result's block and the new column in one array (a copy of the rows at once, not
+    # column by column)
+    block = res.frame.to_numpy(dtype=np.float64)
+    values = np.empty((block.shape[0], block.shape[1] + 1))
+    values[:, :-1] = block
+    values[:, -1] = (0.5 * (res.array("mu_fl") + res.array("mu_fr")) if "mu_fl" in res
+                     else 1.0)
     units = dict(res.units)
     units.pop("time", None)
     units["mu_front"] = "-"
     meta = dict(res.meta)
     meta["steering"] = system.describe()
-    return SimResult(res.time, data, units, meta)
+    return SimResult.from_array(res.time, values, [*res.columns, "mu_front"], units, meta)
