@@ -1,5 +1,5 @@
 """The flat switch over model codes (vehdyn.tires._switch.code_switch) that the tire
-dispatch, the full vehicle's tire set and the articulated axles are built with."""
+dispatch and the full vehicle's tire set are built with."""
 
 import math
 

@@ -48,7 +48,6 @@ from numba.extending import overload
 
 from .._jitcache import invalidate_stale as _invalidate_stale
 from .._polymath import fast_atan2, fast_sincos
-from ..tires._switch import code_switch
 from ..tires.kernels import _INLINE4, _resolve, _zero_or_nan, tire_forces_kernel
 from ..tires.simd import contiguous_view
 from .loads import pitch_loads
@@ -166,47 +165,47 @@ def _generic_axle(code, p, fz, vxw, vyw, kappa, mu, want_alpha):
     return alpha, fx, fy
 
 
-def _plain_case(kern, tan_entry):
-    """The axle's forces through the small model's kernel ``kern`` (inlined), entered with
-    ``tan(alpha)`` when ``tan_entry``."""
+def _plain_link(code, kern, tan_entry, rest):
     if tan_entry:
         @njit(inline="always")
-        def _case_tan(p, fz, vxw, vyw, kappa, mu, want_alpha):
-            alpha = slip_angle(vyw, vxw) if want_alpha else 0.0
+        def _link(c, p, fz, vxw, vyw, kappa, mu, want_alpha):
+            if c == code:
+                alpha = slip_angle(vyw, vxw) if want_alpha else 0.0
+                if not fz > 0.0:
+                    fx, fy, _ = _zero_or_nan(fz)
+                else:
+                    fx, fy, _ = kern(p, fz, tan_slip_angle(vyw, vxw), kappa, 0.0, vxw, mu)
+                return alpha, fx, fy
+            return rest(c, p, fz, vxw, vyw, kappa, mu, want_alpha)
+        return _link
+
+    @njit(inline="always")
+    def _link_alpha(c, p, fz, vxw, vyw, kappa, mu, want_alpha):
+        if c == code:
+            alpha = slip_angle(vyw, vxw)
             if not fz > 0.0:
                 fx, fy, _ = _zero_or_nan(fz)
             else:
-                fx, fy, _ = kern(p, fz, tan_slip_angle(vyw, vxw), kappa, 0.0, vxw, mu)
+                fx, fy, _ = kern(p, fz, alpha, kappa, 0.0, vxw, mu)
             return alpha, fx, fy
-        return _case_tan
-
-    @njit(inline="always")
-    def _case_alpha(p, fz, vxw, vyw, kappa, mu, want_alpha):
-        alpha = slip_angle(vyw, vxw)
-        if not fz > 0.0:
-            fx, fy, _ = _zero_or_nan(fz)
-        else:
-            fx, fy, _ = kern(p, fz, alpha, kappa, 0.0, vxw, mu)
-        return alpha, fx, fy
-    return _case_alpha
-
-
-@njit(inline="always")
-def _nan_axle(c, p, fz, vxw, vyw, kappa, mu, want_alpha):
-    return _NAN, _NAN, _NAN
+        return rest(c, p, fz, vxw, vyw, kappa, mu, want_alpha)
+    return _link_alpha
 
 
 def _plain_chain(entries):
     """The small models (registry flag ``inline4``) chosen by the axle's run-time code, each
-    kernel inlined (one flat switch); NaN forces for a code outside the family (never packed
-    so: :func:`tire_family`)."""
-    cases = []
-    for e in entries:
-        tan = _resolve(e, "kernel_tan")
-        cases.append((e.code, _plain_case(tan, True) if tan is not None
-                      else _plain_case(_resolve(e, "kernel"), False)))
-    return code_switch("plain_axle", cases, ("p", "fz", "vxw", "vyw", "kappa", "mu",
-                                             "want_alpha"), _nan_axle)
+    kernel inlined (a chain of closures); NaN forces for a code outside the family (never
+    packed so: :func:`tire_family`)."""
+    if not entries:
+        @njit(inline="always")
+        def _none(c, p, fz, vxw, vyw, kappa, mu, want_alpha):
+            return _NAN, _NAN, _NAN
+        return _none
+    e, rest = entries[0], _plain_chain(entries[1:])
+    tan = _resolve(e, "kernel_tan")
+    if tan is not None:
+        return _plain_link(e.code, tan, True, rest)
+    return _plain_link(e.code, _resolve(e, "kernel"), False, rest)
 
 
 _PLAIN_AXLE = _plain_chain(_INLINE4)
