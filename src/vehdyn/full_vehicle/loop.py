@@ -444,6 +444,17 @@ def loop_cfunc(tfam):
     return f
 
 
+@njit(cache=True, nogil=True)
+def _call_loop(loop, P, tcode, tpar, road, fric, sw, drv, brk, vt, cp, cmem, x0, dt, n_steps,
+               every, method, out, final_row, W, ret):
+    """One call of the step loop at address ``loop`` with the arguments in the order of
+    :data:`LOOP_SIGNATURE` (the one place that lists it); ``P`` a one-record array, ``W`` a
+    one-record work array, ``ret`` receives the stop step and the number of rows."""
+    return call_c(loop, (P, tcode, tpar, tpar.size, road, road.size, fric, fric.size, sw, drv,
+                         brk, vt, cp, cp.size, cmem, cmem.size, x0, dt, n_steps, every, method,
+                         out, out.shape[0], final_row, W, ret))
+
+
 @njit(parallel=True, cache=True, nogil=True)
 def _run_batch(loop, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, dt, n_steps,
                every, method, final_row, sel, out_sel, status, kstop, nrows, chunk):
@@ -467,10 +478,9 @@ def _run_batch(loop, P, TC, TPAR, road, fric, SW, DRV, BRK, VT, CP, n_mem, X0, d
             jd = j if DRV.shape[0] > 1 else 0
             jb = j if BRK.shape[0] > 1 else 0
             jv = j if VT.shape[0] > 1 else 0
-            st = call_c(loop, (P[j:j + 1], TC[j], TPAR[j], TPAR.shape[1], road, road.size,
-                               fric, fric.size, SW[js], DRV[jd], BRK[jb], VT[jv], CP[j],
-                               CP.shape[1], cmem, n_mem, X0[j], dt, n_steps, every, method, out,
-                               n_rows, final_row, W, ret))
+            st = _call_loop(loop, P[j:j + 1], TC[j], TPAR[j], road, fric, SW[js], DRV[jd],
+                            BRK[jb], VT[jv], CP[j], cmem, X0[j], dt, n_steps, every, method, out,
+                            final_row, W, ret)
             status[j] = st
             kstop[j] = ret[0]
             rows = ret[1]
@@ -493,9 +503,8 @@ def _run_one(loop, P, tcode, tpar, road, fric, sw, drv, brk, vt, cp, n_mem, x0, 
     same bits), without the parallel batch's compile (about 4 s) and copy of the rows."""
     cmem = np.zeros(n_mem)
     W = np.empty(1, WORK_DTYPE)  # the loop sets what it reads
-    st = call_c(loop, (P, tcode, tpar, tpar.size, road, road.size, fric, fric.size, sw, drv, brk,
-                       vt, cp, cp.size, cmem, n_mem, x0, dt, n_steps, every, method, out,
-                       out.shape[0], final_row, W, ret))
+    st = _call_loop(loop, P, tcode, tpar, road, fric, sw, drv, brk, vt, cp, cmem, x0, dt, n_steps,
+                    every, method, out, final_row, W, ret)
     for r in range(ret[1], out.shape[0]):
         for q in range(out.shape[1]):
             out[r, q] = np.nan
