@@ -15,6 +15,8 @@ falls back to LAPACK. The tests hold the sweep equal to ``numpy.linalg.eigvals``
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
+
 import numpy as np
 from numba import njit
 
@@ -190,7 +192,7 @@ def eigenvalue_sweep(P0, P1, P2, speeds) -> np.ndarray:
 
 
 # -- the shared analyses --------------------------------------------------------------------
-class SpeedDependentLTI:
+class SpeedDependentLTI(ABC):
     """Analyses of a linear model ``M x' = (K0/U + K1 U + K2) x + B_i delta``.
 
     Subclasses provide :meth:`_pencil` returning ``(M, K0, K1, K2, B_i)`` (SI) and the tuple
@@ -199,8 +201,9 @@ class SpeedDependentLTI:
 
     STATES: tuple = ()
 
-    def _pencil(self):  # pragma: no cover - abstract
-        raise NotImplementedError
+    @abstractmethod
+    def _pencil(self):
+        """``(M, K0, K1, K2, B_i)`` of the model (SI)."""
 
     def _reduced(self):
         """``(M^-1 K0, M^-1 K1, M^-1 K2, M^-1 B_i)``, cached."""
